@@ -7,6 +7,7 @@ simulation steps rather than wall-clock time.
 
 from __future__ import annotations
 
+import os
 from dataclasses import dataclass
 
 import pybullet as p
@@ -33,6 +34,11 @@ class Simulator:
 
     def __init__(self, config: SimConfig | None = None) -> None:
         self.config = config or SimConfig()
+        if self.config.gui and not os.environ.get("DISPLAY"):
+            raise RuntimeError(
+                "render_mode='human' opens the PyBullet GUI and needs a display (DISPLAY is unset); "
+                "use render_mode='rgb_array' on a headless machine"
+            )
         mode = p.GUI if self.config.gui else p.DIRECT
         self.client = p.connect(mode)
         if self.client < 0:

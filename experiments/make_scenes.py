@@ -1,0 +1,35 @@
+"""Regenerate the fixed evaluation scene set (12 scenes per occlusion level) from a seed.
+
+    python experiments/make_scenes.py --out experiments/scenes --per-level 12 --seed 2026
+"""
+
+from __future__ import annotations
+
+import argparse
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+from prompted_explore.envs.scene import LEVELS, SceneSampler, save_scene
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--out", type=Path, default=Path(__file__).parent / "scenes")
+    ap.add_argument("--per-level", type=int, default=12)
+    ap.add_argument("--seed", type=int, default=2026)
+    args = ap.parse_args()
+    sampler = SceneSampler()
+    for li, level in enumerate(LEVELS):
+        rng = np.random.default_rng([args.seed, li])
+        folder = args.out / level
+        folder.mkdir(parents=True, exist_ok=True)
+        for i in range(args.per_level):
+            scene = replace(sampler.sample(rng, level), name=f"{level}_{i:03d}")
+            save_scene(scene, folder / f"{scene.name}.yaml")
+    print(f"wrote {args.per_level * len(LEVELS)} scenes under {args.out}")
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,1 @@
+"""Policy evaluation over seeded or file-defined scenes (never calls an LLM)."""

@@ -1,0 +1,1 @@
+"""Stage I: action proposals (LLM and non-LLM) for guided exploration."""
