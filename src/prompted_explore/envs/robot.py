@@ -40,7 +40,7 @@ class RobotConfig:
     position_gain: float = 0.25
     max_joint_velocity: float = 2.0
     tool_above_tips: float = 0.015  # the tool point sits this far above the fingertip ends
-    waypoint_spacing: float = 0.01  # Cartesian spacing of IK waypoints on physical moves (m)
+    waypoint_spacing: float = 0.015  # Cartesian spacing of IK waypoints on physical moves (m)
 
 
 class KukaWsg50:
@@ -118,7 +118,7 @@ class KukaWsg50:
         ox, oy, oz = self.tool_offset
         return np.array([c * ox - s * oy, s * ox + c * oy, oz])
 
-    def _ik(self, flange_pos: np.ndarray) -> list[float]:
+    def _ik(self, flange_pos: np.ndarray, iterations: int = 60) -> list[float]:
         # The null-space form respects the joint limits (the plain form does not, and near the base
         # it returns elbow angles the motors then cannot reach).
         q = p.calculateInverseKinematics(
@@ -130,8 +130,8 @@ class KukaWsg50:
             upperLimits=self._upper,
             jointRanges=self._ranges,
             restPoses=self._rest,
-            maxNumIterations=60,
-            residualThreshold=1e-5,
+            maxNumIterations=iterations,
+            residualThreshold=1e-4,
             physicsClientId=self.cid,
         )
         return list(q[:7])
@@ -139,12 +139,16 @@ class KukaWsg50:
     def _solve_and_set(self, pos: np.ndarray, yaw: float, tool: bool = True) -> float:
         """Kinematically place the tool point (or the flange) at ``pos``; returns the position error."""
         flange = self.flange_target(pos, yaw) if tool else pos
-        for _ in range(3):  # IK from the current state converges in a couple of resets
+        err = float("inf")
+        for _ in range(3):  # IK from the current state converges in a reset or two
             q = self._ik(flange)
             self._reset_arm(q)
+            got = np.array(p.getLinkState(self.body, FLANGE_LINK, computeForwardKinematics=True, physicsClientId=self.cid)[4])
+            err = float(np.linalg.norm(got - flange))
+            if err < 5e-4:
+                break
         self._set_yaw_kinematic(yaw)
-        got = np.array(p.getLinkState(self.body, FLANGE_LINK, computeForwardKinematics=True, physicsClientId=self.cid)[4])
-        return float(np.linalg.norm(got - flange))
+        return err
 
     def _reset_arm(self, q) -> None:
         for j, qj in zip(ARM_JOINTS, q):
@@ -235,7 +239,7 @@ class KukaWsg50:
         used = 0
         for i in range(1, n_way + 1):
             way = start + (target - start) * (i / n_way)
-            q = self._ik(self.flange_target(way, self._yaw))
+            q = self._ik(self.flange_target(way, self._yaw), iterations=15)  # seeded from the last one
             self._hold_arm(q)
             for _ in range(steps_per_way):
                 self.sim.step()

@@ -85,7 +85,7 @@ def main(argv: list[str] | None = None) -> int:
             w = csv.DictWriter(f, fieldnames=list(rows[0]))
             w.writeheader()
             w.writerows(rows)
-    print(f"| level | episodes | success | avg steps (successful) | pushes | grasps |")
+    print("| level | episodes | success | avg steps (successful) | pushes | grasps |")
     print("|---|---|---|---|---|---|")
     for key, s in summary.items():
         print(f"| {key} | {s['episodes']} | {s['success_rate']:.2f} | {s['avg_steps']:.2f} | {s['pushes']} | {s['grasps']} |")
