@@ -188,3 +188,26 @@ def test_episode_video(tmp_path):
     with pytest.raises(ValueError, match="unsupported"):
         write_video([env.render()], tmp_path / "ep.avi")
     env.close()
+
+
+def test_shipped_env_config_is_accepted():
+    import yaml
+    from pathlib import Path
+
+    cfg = yaml.safe_load((Path(__file__).resolve().parents[1] / "conf" / "env" / "push_grasp.yaml").read_text())
+    env = PushGraspEnv(config=cfg)
+    assert env.cfg.task.max_primitives == cfg["task"]["max_primitives"]
+    assert env.cfg.sim.time_step == pytest.approx(1 / 240)
+    env.close()
+
+
+def test_robot_jaw_matches_the_occlusion_definition(env):
+    # "blocked" is defined from the jaw's open gap: keep the robot and the definition in step
+    assert env.robot.open_gap == pytest.approx(env.cfg.occlusion.jaw_open_gap, abs=0.005)
+
+
+def test_demo_main_job(tmp_path):
+    from prompted_explore.demo import main
+
+    res = main(["--out", str(tmp_path / "d.gif"), "--occlusion", "low", "--seed", "1"])
+    assert res["success"] and (tmp_path / "d.gif").exists()

@@ -1,0 +1,48 @@
+# prompted-explore — `make help` lists the targets.
+SHELL := /bin/bash
+PYTHON ?= python3.11
+VENV := .venv
+PY := $(VENV)/bin/python
+STAMP := $(VENV)/.installed
+
+.DEFAULT_GOAL := help
+.PHONY: help install demo test test-all lint bench eval-scenes scenes clean
+
+help: ## show this help
+	@grep -hE '^[a-zA-Z_-]+:.*?## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*?## "}; {printf "  \033[36m%-12s\033[0m %s\n", $$1, $$2}'
+
+$(STAMP): pyproject.toml
+	@command -v $(PYTHON) >/dev/null || { echo "need $(PYTHON) (pybullet ships Linux wheels up to cp311)"; exit 1; }
+	test -x $(PY) || $(PYTHON) -m venv $(VENV)
+	$(PY) -m pip install --quiet --upgrade pip
+	# torch first, pinned: the CPU build on local disk (a bare `torch` pulls a multi-GB CUDA build)
+	$(PY) -m pip install --quiet torch==2.13.0
+	$(PY) -m pip install --quiet -e '.[dev]'
+	touch $(STAMP)
+
+install: $(STAMP) ## create .venv and install the package with its dev extra
+
+demo: $(STAMP) ## main job: render one heuristic episode (high occlusion) to outputs/demo/episode.gif
+	$(PY) -m prompted_explore.demo --occlusion high --seed 0
+
+test: $(STAMP) ## fast test tier (< 10 min on 2 cores)
+	$(PY) -m pytest -q -m "not slow"
+
+test-all: $(STAMP) ## every test, slow ones included
+	$(PY) -m pytest -q
+
+lint: $(STAMP) ## ruff lint
+	$(VENV)/bin/ruff check src tests experiments
+
+bench: $(STAMP) ## environment benchmark (primitives/s per occlusion level)
+	$(PY) experiments/bench_env.py
+
+eval-scenes: $(STAMP) ## run the heuristic and random policies over the shipped scene set
+	$(PY) -m prompted_explore.evaluation.scenes --scenes experiments/scenes --policy heuristic
+	$(PY) -m prompted_explore.evaluation.scenes --scenes experiments/scenes --policy random
+
+scenes: $(STAMP) ## regenerate experiments/scenes from its seed
+	$(PY) experiments/make_scenes.py
+
+clean: ## remove the venv and outputs
+	rm -rf $(VENV) outputs .pytest_cache .ruff_cache

@@ -1,0 +1,16 @@
+# PushGrasp-v0 settings (prompted_explore.envs.env.EnvConfig); every key is checked by the env.
+# Units: metres, radians, seconds, newtons. Timeouts are simulation steps.
+sim:
+  time_step: 0.004166666666666667   # 1/240 s
+  solver_iterations: 10
+task:
+  success_height: 0.05      # target's lowest point above the table for success
+  success_reward: 1.0       # r_task
+  workspace_penalty: 0.1    # per block leaving the manipulable workspace (once per block)
+  max_primitives: 10        # T_max
+sampler:
+  mix: {low: 0.3333, medium: 0.3333, high: 0.3334}   # training occlusion mix
+motion:
+  guard_force: 8.0          # N: guarded descents stop above this contact force
+  settle_max_steps: 60
+scene_files: []             # files/directories of scene files to draw episodes from instead of sampling
