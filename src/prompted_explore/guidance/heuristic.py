@@ -42,32 +42,61 @@ def _back_face(abstraction: dict, side: dict) -> float:
     return best if best is not None else near + 0.04
 
 
-def heuristic_primitive(abstraction: dict) -> Primitive | None:
-    """The rule's primitive for the current scene, or None when the target is gone."""
+def grasp_candidates(abstraction: dict) -> list[Primitive]:
+    """A grasp of the target along each free closing axis (empty when no axis is free)."""
     t = abstraction.get("target")
     if t is None:
-        return None
+        return []
     x, y = t["position"]
     z = min(GRASP_HEIGHT, max(0.015, t["size"][2] / 2))
-    if t["free_grasp_yaws"]:
-        return Primitive("grasp", {"x": x, "y": y, "z": z, "yaw": t["free_grasp_yaws"][0]})
+    return [Primitive("grasp", {"x": x, "y": y, "z": z, "yaw": yaw}) for yaw in t["free_grasp_yaws"]]
+
+
+def push_candidates(abstraction: dict) -> list[Primitive]:
+    """Clearing pushes: for each blocked side whose opposite side is free, drive that side's
+    neighbour (and the target ahead of it) towards the free side. Roomiest free side first."""
+    t = abstraction.get("target")
+    if t is None:
+        return []
+    x, y = t["position"]
     sides = t["sides"]
-    candidates = [k for k in range(4) if sides[k]["blocked"] and not sides[(k + 2) % 4]["blocked"]]
-    if not candidates:
-        # fully boxed in: grasp along the axis with the most room and let the physics decide
-        k = int(np.argmax([min(sides[a]["gap"], sides[a + 2]["gap"]) for a in (0, 1)]))
-        return Primitive("grasp", {"x": x, "y": y, "z": z, "yaw": sides[k]["normal_yaw"]})
-    k = max(candidates, key=lambda i: sides[(i + 2) % 4]["gap"])  # push towards the roomiest free side
-    back = _back_face(abstraction, sides[k])
-    ang = sides[k]["normal_yaw"]
-    start = back + PUSH_STANDOFF
-    length = float(np.clip(PUSH_STANDOFF + sides[k]["gap"] + TARGET_TRAVEL, 0.02, 0.15))
-    return Primitive(
-        "push",
-        {
-            "x": x + start * math.cos(ang),
-            "y": y + start * math.sin(ang),
-            "direction": math.remainder(ang + math.pi, 2 * math.pi),
-            "length": length,
-        },
-    )
+    ks = [k for k in range(4) if sides[k]["blocked"] and not sides[(k + 2) % 4]["blocked"]]
+    ks.sort(key=lambda i: -sides[(i + 2) % 4]["gap"])
+    out = []
+    for k in ks:
+        back = _back_face(abstraction, sides[k])
+        ang = sides[k]["normal_yaw"]
+        start = back + PUSH_STANDOFF
+        length = float(np.clip(PUSH_STANDOFF + sides[k]["gap"] + TARGET_TRAVEL, 0.02, 0.15))
+        out.append(
+            Primitive(
+                "push",
+                {
+                    "x": x + start * math.cos(ang),
+                    "y": y + start * math.sin(ang),
+                    "direction": math.remainder(ang + math.pi, 2 * math.pi),
+                    "length": length,
+                },
+            )
+        )
+    return out
+
+
+def fallback_grasp(abstraction: dict) -> Primitive:
+    """Boxed in on opposite sides both ways: grasp along the axis with the most room."""
+    t = abstraction["target"]
+    sides = t["sides"]
+    k = int(np.argmax([min(sides[a]["gap"], sides[a + 2]["gap"]) for a in (0, 1)]))
+    z = min(GRASP_HEIGHT, max(0.015, t["size"][2] / 2))
+    return Primitive("grasp", {"x": t["position"][0], "y": t["position"][1], "z": z, "yaw": sides[k]["normal_yaw"]})
+
+
+def heuristic_primitive(abstraction: dict) -> Primitive | None:
+    """The rule's primitive for the current scene, or None when the target is gone."""
+    if abstraction.get("target") is None:
+        return None
+    grasps = grasp_candidates(abstraction)
+    if grasps:
+        return grasps[0]
+    pushes = push_candidates(abstraction)
+    return pushes[0] if pushes else fallback_grasp(abstraction)

@@ -1,0 +1,138 @@
+"""LLM backends. Every call goes through ``litellm.completion``: the paper's GPT-4o mini, any
+OpenAI-compatible server (Ollama, vLLM, llama_cpp.server) via ``api_base``, and the embedded Gemma
+3 270M registered as a litellm custom provider (``embedded/...``).
+
+``import litellm`` is slow (~4 s) and can abort at interpreter exit unless
+``LITELLM_LOCAL_MODEL_COST_MAP=True`` is set first; it is imported here only when a backend is built.
+"""
+
+from __future__ import annotations
+
+import os
+import time
+from dataclasses import dataclass, field
+
+
+class MissingAPIKeyError(RuntimeError):
+    """A hosted model was configured without its API key (raised at start-up, not mid-training)."""
+
+
+class BackendError(RuntimeError):
+    """A call failed after retries (rate limit, timeout, connection, server error)."""
+
+
+def import_litellm():
+    os.environ.setdefault("LITELLM_LOCAL_MODEL_COST_MAP", "True")
+    os.environ.setdefault("LITELLM_TELEMETRY", "False")
+    import litellm
+
+    litellm.telemetry = False
+    litellm.suppress_debug_info = True
+    return litellm
+
+
+# Providers that need a key, and where it comes from.
+KEY_ENV = {"openai": "OPENAI_API_KEY", "gpt": "OPENAI_API_KEY", "anthropic": "ANTHROPIC_API_KEY", "gemini": "GEMINI_API_KEY"}
+
+
+@dataclass
+class Completion:
+    text: str
+    tokens_in: int
+    tokens_out: int
+    cost: float
+    latency_s: float
+
+
+@dataclass
+class LiteLLMBackend:
+    """One configured model. ``api_key_env`` names the variable holding the key (never the key)."""
+
+    model: str
+    api_base: str | None = None
+    api_key_env: str | None = None
+    temperature: float = 0.0
+    max_tokens: int = 64
+    timeout_s: float = 30.0
+    num_retries: int = 2
+    response_format: str | None = None  # None, "json_object" or "json_schema"
+    stop: list[str] | None = None
+    extra: dict = field(default_factory=dict)
+
+    def __post_init__(self) -> None:
+        if self.timeout_s <= 0:
+            raise ValueError("timeout_s must be > 0 (litellm's own default is 6000 s)")
+        self._litellm = import_litellm()
+        self._key = self._resolve_key()
+
+    def _resolve_key(self) -> str | None:
+        env = self.api_key_env
+        if env is None and self.api_base is None:
+            provider = self.model.split("/", 1)[0] if "/" in self.model else ("gpt" if self.model.startswith("gpt") else "")
+            env = KEY_ENV.get(provider)
+        if env is None:
+            return None
+        key = os.environ.get(env)
+        if not key:
+            raise MissingAPIKeyError(
+                f"model {self.model!r} needs an API key in ${env}; set it, or pick the embedded proposer "
+                "(proposer=embedded) or a local OpenAI-compatible server (proposer=openai_compatible)"
+            )
+        return key
+
+    @property
+    def secrets(self) -> tuple[str, ...]:
+        return (self._key,) if self._key else ()
+
+    def sampling(self) -> dict:
+        """What, besides model and prompt, determines the answer (the cache key uses it)."""
+        return {
+            "temperature": self.temperature,
+            "max_tokens": self.max_tokens,
+            "response_format": self.response_format,
+            "stop": self.stop,
+            **self.extra,
+        }
+
+    def complete(self, messages: list[dict], mock_response=None) -> Completion:
+        from prompted_explore.guidance.contract import contract_json_schema
+
+        lt = self._litellm
+        kwargs = dict(
+            model=self.model,
+            messages=messages,
+            temperature=self.temperature,
+            max_tokens=self.max_tokens,
+            timeout=self.timeout_s,
+            num_retries=self.num_retries,
+            **self.extra,
+        )
+        if self.api_base:
+            kwargs["api_base"] = self.api_base
+        if self._key:
+            kwargs["api_key"] = self._key
+        elif self.api_base:
+            kwargs["api_key"] = "not-needed"  # local servers accept any key; litellm's openai/ requires one
+        if self.stop:
+            kwargs["stop"] = self.stop
+        if self.response_format == "json_object":
+            kwargs["response_format"] = {"type": "json_object"}
+        elif self.response_format == "json_schema":
+            kwargs["response_format"] = {"type": "json_object", "schema": contract_json_schema()}
+        if mock_response is not None:
+            kwargs["mock_response"] = mock_response
+        t0 = time.perf_counter()
+        try:
+            resp = lt.completion(**kwargs)
+        except Exception as err:  # noqa: BLE001 - litellm maps provider errors to many types
+            raise BackendError(f"{type(err).__name__}: {err}") from err
+        latency = time.perf_counter() - t0
+        text = resp.choices[0].message.content or ""
+        usage = getattr(resp, "usage", None)
+        t_in = int(getattr(usage, "prompt_tokens", 0) or 0)
+        t_out = int(getattr(usage, "completion_tokens", 0) or 0)
+        try:
+            cost = float(lt.completion_cost(completion_response=resp) or 0.0)
+        except Exception:  # noqa: BLE001 - unknown models have no price: count them as free
+            cost = 0.0
+        return Completion(text, t_in, t_out, cost, latency)

@@ -1,0 +1,71 @@
+"""epsilon-greedy mixing of validated proposals with the policy's own action.
+
+With probability epsilon_t the mixer asks the proposer; a valid proposal is executed (source
+``llm``), anything else — no proposal, an invalid one, a proposer outage — falls back to the policy's
+action (source ``policy``). The proposer is never called once epsilon_t is 0 (t >= T_guide). The
+coin comes from the mixer's own seeded generator.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from dataclasses import dataclass, field
+from typing import Literal, Protocol
+
+import numpy as np
+
+from prompted_explore.envs.primitive_schema import primitive_to_action
+from prompted_explore.guidance.schedule import EpsilonSchedule
+
+Source = Literal["llm", "policy"]
+
+
+class SupportsPropose(Protocol):
+    def propose(self, abstraction: dict): ...
+
+
+@dataclass
+class MixDecision:
+    action: np.ndarray
+    source: Source
+    epsilon: float
+    asked: bool  # the coin said "ask the proposer"
+    proposal: object | None = None
+
+
+@dataclass
+class EpsilonGreedyMixer:
+    proposer: SupportsPropose
+    schedule: EpsilonSchedule
+    seed: int = 0
+    counts: Counter = field(default_factory=Counter)
+
+    def __post_init__(self) -> None:
+        self.rng = np.random.default_rng(self.seed)
+
+    def act(self, t: int, abstraction: dict, policy_action: np.ndarray) -> MixDecision:
+        """The action to execute at env step ``t`` and where it came from."""
+        eps = self.schedule(t)
+        if eps <= 0.0 or self.rng.random() >= eps:
+            self.counts["policy"] += 1
+            return MixDecision(np.asarray(policy_action, dtype=np.float32), "policy", eps, False)
+        self.counts["asked"] += 1
+        proposal = self.proposer.propose(abstraction)
+        prim = getattr(proposal, "primitive", None)
+        if prim is None or not getattr(proposal, "valid", False):
+            self.counts["fallback"] += 1
+            self.counts["policy"] += 1
+            return MixDecision(np.asarray(policy_action, dtype=np.float32), "policy", eps, True, proposal)
+        self.counts["llm"] += 1
+        # keep the unused head of the policy's action so the stored transition stays a plain action
+        pa = np.asarray(policy_action, dtype=np.float32)
+        other = pa[5:9] if prim.name == "grasp" else pa[1:5]
+        return MixDecision(primitive_to_action(prim, other_head=other), "llm", eps, True, proposal)
+
+    def state(self) -> dict:
+        """RNG and counters, for checkpoints."""
+        return {"rng": self.rng.bit_generator.state, "counts": dict(self.counts)}
+
+    def load_state(self, state: dict) -> None:
+        self.rng.bit_generator.state = state["rng"]
+        self.counts = Counter(state["counts"])

@@ -1,0 +1,113 @@
+"""Prompt construction (Fig. 2): static part first (contract, constraints, examples), then the scene.
+
+A prompt is two messages: a *system* message that never changes within a run — the task, the goal
+g, the action schema and output contract, the reasoning budget and few-shot examples — and a *user*
+message holding the current scene abstraction xi(s_t) rendered as text. Keeping everything static in
+front lets a local backend reuse its KV cache for the whole prefix, so only the scene is evaluated.
+Templates are versioned YAML files under ``conf/prompt/``; the renderer they name turns xi(s) into text.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import json
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable
+
+import yaml
+
+from prompted_explore.envs.primitive_schema import schema_dict
+from prompted_explore.guidance.contract import format_answer
+from prompted_explore.guidance.heuristic import fallback_grasp, grasp_candidates, push_candidates
+
+PROMPT_DIR = Path(__file__).resolve().parents[3] / "conf" / "prompt"
+
+
+def _f(v: float) -> str:
+    return f"{v:.3f}".rstrip("0").rstrip(".") if abs(v) >= 1e-4 else "0"
+
+
+def render_compact(ab: dict) -> str:
+    """Few tokens, grounded options: the target, which sides are blocked, one grasp and one push
+    written out as contract JSON. A small model decides the mode and copies the numbers."""
+    t = ab["target"]
+    if t is None:
+        return "target: gone\n"
+    blocked = [s["side"] for s in t["sides"] if s["blocked"]]
+    grasps = grasp_candidates(ab)
+    grasp = grasps[0] if grasps else fallback_grasp(ab)
+    pushes = push_candidates(ab)
+    last = ab["last_actions"][0] if ab["last_actions"] else None
+    if last is None:
+        last_txt = "none"
+    elif last["primitive"] == "grasp":
+        last_txt = "grasp held" if last["outcome"]["held"] else "grasp failed"
+    else:
+        last_txt = "push moved" if last["outcome"]["blocks_moved"] else "push missed"
+    lines = [
+        f"target x={_f(t['position'][0])} y={_f(t['position'][1])} yaw={_f(t['yaw'])} blocked={len(blocked)}/4 last={last_txt}",
+        f"grasp ({'free' if grasps else 'blocked'}): {format_answer(grasp)}",
+        f"push: {format_answer(pushes[0]) if pushes else 'none'}",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+def render_full(ab: dict) -> str:
+    """Everything in xi(s) as compact JSON, for models that reason over geometry themselves."""
+    return json.dumps(ab, separators=(",", ":")) + "\n"
+
+
+RENDERERS: dict[str, Callable[[dict], str]] = {"compact": render_compact, "full": render_full}
+
+
+@dataclass(frozen=True)
+class PromptTemplate:
+    name: str
+    version: int
+    renderer: str
+    system: str  # may use {schema}
+    user: str  # must use {scene}
+    examples: tuple[tuple[str, str], ...] = ()
+
+    @classmethod
+    def load(cls, name_or_path: str | Path) -> PromptTemplate:
+        path = Path(name_or_path)
+        if not path.suffix:
+            path = PROMPT_DIR / f"{name_or_path}.yaml"
+        try:
+            data = yaml.safe_load(path.read_text())
+        except OSError as err:
+            raise ValueError(f"prompt template {name_or_path!r}: cannot read {path}: {err}") from None
+        missing = {"name", "version", "renderer", "system", "user"} - set(data or {})
+        if missing:
+            raise ValueError(f"prompt template {path}: missing field(s) {sorted(missing)}")
+        if data["renderer"] not in RENDERERS:
+            raise ValueError(f"prompt template {path}: unknown renderer {data['renderer']!r}; known {sorted(RENDERERS)}")
+        if "{scene}" not in data["user"]:
+            raise ValueError(f"prompt template {path}: 'user' must contain {{scene}}")
+        examples = tuple((e["scene"], e["answer"]) for e in data.get("examples", []))
+        return cls(data["name"], int(data["version"]), data["renderer"], data["system"], data["user"], examples)
+
+    @property
+    def id(self) -> str:
+        return f"{self.name}@v{self.version}"
+
+    def static_text(self) -> str:
+        schema = json.dumps(schema_dict(), separators=(",", ":"))
+        text = self.system.replace("{schema}", schema)
+        for scene, answer in self.examples:
+            # the answer follows the user text after one space, exactly as a model continues it
+            text += "\n" + self.user.replace("{scene}", scene.rstrip("\n") + "\n") + " " + answer + "\n"
+        return text
+
+    def messages(self, abstraction: dict) -> list[dict]:
+        scene = RENDERERS[self.renderer](abstraction)
+        return [
+            {"role": "system", "content": self.static_text()},
+            {"role": "user", "content": self.user.replace("{scene}", scene)},
+        ]
+
+
+def prompt_hash(messages: list[dict]) -> str:
+    return hashlib.sha256(json.dumps(messages, sort_keys=True).encode()).hexdigest()[:16]
