@@ -4,10 +4,13 @@ custom provider ``embedded`` so that proposals take the same ``litellm.completio
 model (``model="embedded/gemma-3-270m"``).
 
 Latency levers, measured in ``experiments/eval_proposer.py``: the static prompt prefix stays in
-llama.cpp's KV cache between calls (only the scene is evaluated), and prompt-lookup decoding drafts
-the tokens the model copies from the prompt, verifying several per forward pass. JSON-schema
-constrained decoding (a llama.cpp grammar built from the contract's schema) is available with
-``response_format: json_schema``; it costs ~40 ms per generated token over Gemma's 262k vocabulary.
+llama.cpp's KV cache between calls (only the scene is evaluated), and greedy answers use
+prompt-lookup drafting (:mod:`lookup_decoding`), which verifies the tokens the model copies from the
+prompt several per forward pass and returns exactly the greedy answer. JSON-schema constrained
+decoding (a llama.cpp grammar built from the contract's schema) is used when the request carries
+``response_format`` with a schema (proposer config ``response_format: json_schema``); it samples
+token by token through llama-cpp-python and costs ~40 ms per generated token over Gemma's 262k
+vocabulary, so the default relies on the strict parser instead.
 """
 
 from __future__ import annotations
@@ -42,6 +45,7 @@ def flatten(messages: list[dict]) -> str:
 
 
 def make_handler(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = True, seed: int = 0):
+    """A litellm CustomLLM that runs the GGUF in-process (loaded on first use)."""
     litellm = import_litellm()
     from litellm import CustomLLM
 
@@ -49,6 +53,7 @@ def make_handler(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = Tr
         def __init__(self) -> None:
             super().__init__()
             self._llm = None
+            self._lookup = None
             self._grammars: dict = {}
             self._call_lock = threading.Lock()
 
@@ -56,12 +61,10 @@ def make_handler(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = Tr
             if self._llm is None:
                 from llama_cpp import Llama
 
-                kw = dict(model_path=str(model_path()), n_ctx=n_ctx, n_threads=n_threads, n_batch=512, seed=seed, verbose=False)
-                if prompt_lookup:
-                    from llama_cpp.llama_speculative import LlamaPromptLookupDecoding
+                from prompted_explore.guidance.lookup_decoding import LookupGenerator
 
-                    kw.update(draft_model=LlamaPromptLookupDecoding(num_pred_tokens=10), logits_all=True)
-                self._llm = Llama(**kw)
+                self._llm = Llama(model_path=str(model_path()), n_ctx=n_ctx, n_threads=n_threads, n_batch=512, seed=seed, verbose=False)
+                self._lookup = LookupGenerator(self._llm)
             return self._llm
 
         def _grammar(self, schema: dict):
@@ -83,21 +86,29 @@ def make_handler(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = Tr
             if isinstance(fmt, dict) and fmt.get("schema"):
                 grammar = self._grammar(fmt["schema"])
             stop = params.get("stop")
+            stops = [stop] if isinstance(stop, str) else list(stop or [])
+            temperature = float(params.get("temperature") or 0.0)
+            max_tokens = int(params.get("max_tokens") or 64)
+            prompt = flatten(messages)
             with self._call_lock:  # one llama context: calls are serialised
+                llm = self._model()
                 t0 = time.perf_counter()
-                out = self._model().create_completion(
-                    flatten(messages),
-                    max_tokens=int(params.get("max_tokens") or 64),
-                    temperature=float(params.get("temperature") or 0.0),
-                    stop=[stop] if isinstance(stop, str) else stop,
-                    grammar=grammar,
-                    seed=seed,
-                )
+                if prompt_lookup and grammar is None and temperature == 0.0 and stops in ([], ["\n"]):
+                    text, n_in, n_out = self._lookup.generate(prompt, max_tokens, stop="\n")
+                    usage = {"prompt_tokens": n_in, "completion_tokens": n_out, "total_tokens": n_in + n_out}
+                    finish = "stop"
+                else:
+                    self._lookup.invalidate()  # llama-cpp-python manages the KV cache on this path
+                    llm.reset()
+                    out = llm.create_completion(
+                        prompt, max_tokens=max_tokens, temperature=temperature, stop=stops or None,
+                        grammar=grammar, seed=seed,
+                    )
+                    text, usage = out["choices"][0]["text"], out["usage"]
+                    finish = out["choices"][0].get("finish_reason") or "stop"
                 elapsed = time.perf_counter() - t0
-            text = out["choices"][0]["text"]
-            usage = out["usage"]
             model_response.choices[0].message.content = text
-            model_response.choices[0].finish_reason = out["choices"][0].get("finish_reason") or "stop"
+            model_response.choices[0].finish_reason = finish
             model_response.model = f"{PROVIDER}/{MODEL}"
             model_response.usage = litellm.Usage(
                 prompt_tokens=usage["prompt_tokens"], completion_tokens=usage["completion_tokens"],

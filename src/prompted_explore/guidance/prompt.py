@@ -46,9 +46,9 @@ def render_compact(ab: dict) -> str:
     else:
         last_txt = "push moved" if last["outcome"]["blocks_moved"] else "push missed"
     lines = [
-        f"target x={_f(t['position'][0])} y={_f(t['position'][1])} yaw={_f(t['yaw'])} blocked={len(blocked)}/4 last={last_txt}",
-        f"grasp ({'free' if grasps else 'blocked'}): {format_answer(grasp)}",
-        f"push: {format_answer(pushes[0]) if pushes else 'none'}",
+        f"blocked sides {len(blocked)}/4, last {last_txt}",
+        f"grasp {'free' if grasps else 'blocked'}: {format_answer(grasp, 2)}",
+        f"push: {format_answer(pushes[0], 2) if pushes else 'none'}",
     ]
     return "\n".join(lines) + "\n"
 

@@ -1,0 +1,3 @@
+# Uniform over the primitive space, validated like every proposal (no LLM).
+kind: random
+seed: 0

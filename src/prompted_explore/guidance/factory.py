@@ -1,0 +1,75 @@
+"""Build a proposer from its config (``conf/proposer/*.yaml``)."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from prompted_explore.guidance.proposers import BaseProposer, HeuristicProposer, LLMProposer, RandomProposer
+from prompted_explore.guidance.validator import Validator, ValidatorConfig
+
+LLM_KEYS = {
+    "kind", "model", "api_base", "api_key_env", "prompt", "temperature", "max_tokens", "stop", "timeout_s",
+    "num_retries", "response_format", "max_calls", "max_cost_usd", "cache", "embedded",
+}
+
+
+def build_proposer(cfg: dict, output_dir: str | Path | None = None, seed: int = 0, validator: Validator | None = None) -> BaseProposer:
+    cfg = dict(cfg)
+    kind = cfg.get("kind")
+    out = Path(output_dir) if output_dir else None
+    log_path = out / "proposals.jsonl" if out else None
+    validator = validator or Validator(ValidatorConfig())
+    if kind == "heuristic":
+        return HeuristicProposer(validator=validator, log_path=log_path)
+    if kind == "random":
+        return RandomProposer(seed=int(cfg.get("seed", 0)) + seed, validator=validator, log_path=log_path)
+    if kind != "llm":
+        raise ValueError(f"proposer kind must be 'llm', 'heuristic' or 'random', got {kind!r}")
+    unknown = set(cfg) - LLM_KEYS
+    if unknown:
+        raise ValueError(f"unknown proposer option(s) {sorted(unknown)}")
+    from prompted_explore.guidance.backends import LiteLLMBackend
+    from prompted_explore.guidance.cache import ProposalCache
+    from prompted_explore.guidance.prompt import PromptTemplate
+
+    model = cfg["model"]
+    if model.startswith("embedded/"):
+        from prompted_explore.guidance import embedded
+
+        emb = cfg.get("embedded") or {}
+        embedded.register(
+            n_threads=int(emb.get("n_threads", 2)), n_ctx=int(emb.get("n_ctx", 2048)),
+            prompt_lookup=bool(emb.get("prompt_lookup", True)), seed=seed,
+        )
+    backend = LiteLLMBackend(
+        model=model,
+        api_base=cfg.get("api_base"),
+        api_key_env=cfg.get("api_key_env"),
+        temperature=float(cfg.get("temperature", 0.0)),
+        max_tokens=int(cfg.get("max_tokens", 64)),
+        timeout_s=float(cfg.get("timeout_s", 30)),
+        num_retries=int(cfg.get("num_retries", 2)),
+        response_format=cfg.get("response_format"),
+        stop=list(cfg["stop"]) if cfg.get("stop") else None,
+    )
+    cache = ProposalCache(out / "proposal_cache.sqlite") if (out and cfg.get("cache", True)) else None
+    return LLMProposer(
+        backend,
+        PromptTemplate.load(cfg.get("prompt", "compact_v1")),
+        validator=validator,
+        cache=cache,
+        log_path=log_path,
+        max_calls=cfg.get("max_calls"),
+        max_cost_usd=cfg.get("max_cost_usd"),
+    )
+
+
+def load_proposer_config(name_or_path: str) -> dict:
+    import yaml
+
+    path = Path(name_or_path)
+    if not path.suffix:
+        path = Path(__file__).resolve().parents[3] / "conf" / "proposer" / f"{name_or_path}.yaml"
+    if not path.exists():
+        raise FileNotFoundError(f"no proposer config {name_or_path!r} ({path})")
+    return yaml.safe_load(path.read_text())
