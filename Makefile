@@ -11,6 +11,9 @@ STAMP := $(VENV)/.installed
 help: ## show this help
 	@grep -hE '^[a-zA-Z_-]+:.*?## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*?## "}; {printf "  \033[36m%-12s\033[0m %s\n", $$1, $$2}'
 
+# llama-cpp-python builds from source; its default build segfaults in the AMX kernels on these CPUs.
+export CMAKE_ARGS ?= -DGGML_NATIVE=OFF -DGGML_AVX2=ON -DGGML_FMA=ON -DGGML_F16C=ON -DGGML_AVX512=OFF -DGGML_AMX_INT8=OFF -DGGML_AMX_TILE=OFF -DGGML_AMX_BF16=OFF
+
 $(STAMP): pyproject.toml
 	@command -v $(PYTHON) >/dev/null || { echo "need $(PYTHON) (pybullet ships Linux wheels up to cp311)"; exit 1; }
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
@@ -34,8 +37,9 @@ test-all: $(STAMP) ## every test, slow ones included
 lint: $(STAMP) ## ruff lint
 	$(VENV)/bin/ruff check src tests experiments
 
-bench: $(STAMP) ## environment benchmark (primitives/s per occlusion level)
+bench: $(STAMP) ## benchmarks: environment primitives/s, proposers (latency, validity, one-step outcome)
 	$(PY) experiments/bench_env.py
+	$(PY) experiments/eval_proposer.py --proposers random heuristic embedded --per-level 20
 
 eval-scenes: $(STAMP) ## run the heuristic and random policies over the shipped scene set
 	$(PY) -m prompted_explore.evaluation.scenes --scenes experiments/scenes --policy heuristic

@@ -191,8 +191,9 @@ def test_episode_video(tmp_path):
 
 
 def test_shipped_env_config_is_accepted():
-    import yaml
     from pathlib import Path
+
+    import yaml
 
     cfg = yaml.safe_load((Path(__file__).resolve().parents[1] / "conf" / "env" / "push_grasp.yaml").read_text())
     env = PushGraspEnv(config=cfg)

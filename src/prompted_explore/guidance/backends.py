@@ -91,7 +91,7 @@ class LiteLLMBackend:
             "max_tokens": self.max_tokens,
             "response_format": self.response_format,
             "stop": self.stop,
-            **self.extra,
+            **{k: v for k, v in self.extra.items() if k != "mock_response"},
         }
 
     def complete(self, messages: list[dict], mock_response=None) -> Completion:

@@ -77,7 +77,7 @@ def parse_answer(text: str) -> Primitive:
             ans = model.model_validate(obj)
         except ValidationError as err:
             first = err.errors()[0]
-            where = ".".join(str(p) for p in first["loc"])
+            where = str(first["loc"][0]) if first["loc"] else "<root>"
             raise ContractError(f"field '{where}': {first['msg']}") from None
         spec = GRASP if u == 1 else PUSH
         params = {name: float(getattr(ans, name)) for name in spec.names}

@@ -1,0 +1,112 @@
+"""LLMProposer through litellm with ``mock_response`` (no network): parsing, failures, budgets,
+cache, records, secrets. The same paths run against real backends in test_proposers_real.py."""
+
+import json
+
+import pytest
+
+from prompted_explore.guidance.backends import LiteLLMBackend, MissingAPIKeyError, import_litellm
+from prompted_explore.guidance.cache import ProposalCache
+from prompted_explore.guidance.factory import build_proposer, load_proposer_config
+from prompted_explore.guidance.prompt import PromptTemplate
+from prompted_explore.guidance.proposers import HeuristicProposer, LLMProposer, RandomProposer
+
+SECRET = "sk" + "-test-DO-NOT-LOG-0123456789abcdef"
+GOOD = '{"u":1,"x":0.65,"y":0.02,"z":0.025,"yaw":0.3}'
+
+
+@pytest.fixture()
+def key(monkeypatch):
+    monkeypatch.setenv("OPENAI_API_KEY", SECRET)
+
+
+@pytest.fixture(scope="module")
+def abstraction(env):
+    return env.reset(seed=0, options={"occlusion": "low"})[1]["abstraction"]
+
+
+def _proposer(tmp_path, mock, **kw):
+    be = LiteLLMBackend(model="gpt-4o-mini", num_retries=0, timeout_s=5, extra={"mock_response": mock})
+    return LLMProposer(be, PromptTemplate.load("full_v1"), log_path=tmp_path / "p.jsonl", **kw)
+
+
+def test_missing_key_is_a_clear_startup_error(monkeypatch):
+    monkeypatch.delenv("OPENAI_API_KEY", raising=False)
+    with pytest.raises(MissingAPIKeyError, match="OPENAI_API_KEY"):
+        build_proposer(load_proposer_config("gpt4o_mini"))
+
+
+def test_valid_answer_becomes_a_validated_proposal(tmp_path, key, abstraction):
+    prop = _proposer(tmp_path, f"Here you go:\n```json\n{GOOD}\n```")
+    p = prop.propose(abstraction)
+    assert p.valid and p.reason == "ok" and p.primitive.name == "grasp"
+    assert p.tokens_in > 0 and p.cost_usd > 0  # litellm's price table knows gpt-4o-mini
+
+
+@pytest.mark.parametrize(
+    "mock, reason",
+    [
+        ("I would grasp the red block.", "contract"),
+        ('{"u":1,"x":0.65,"y":0.02,"z":0.025}', "contract"),
+        ('{"u":1,"x":1.5,"y":0.02,"z":0.025,"yaw":0.3}', "validator/workspace"),
+    ],
+)
+def test_bad_answers_are_no_proposal(tmp_path, key, abstraction, mock, reason):
+    p = _proposer(tmp_path, mock).propose(abstraction)
+    assert not p.valid and p.reason.startswith(reason)
+
+
+@pytest.mark.parametrize("exc", ["RateLimitError", "Timeout", "APIConnectionError"])
+def test_outages_degrade_to_no_proposal(tmp_path, key, abstraction, exc):
+    lt = import_litellm()
+    err = getattr(lt, exc)(message="simulated", llm_provider="openai", model="gpt-4o-mini")
+    prop = _proposer(tmp_path, err)
+    p = prop.propose(abstraction)
+    assert not p.valid and p.reason.startswith("backend:") and exc in p.reason
+    assert prop.failures == 1
+
+
+def test_call_budget_stops_and_warns_once(tmp_path, key, abstraction, caplog, env):
+    prop = _proposer(tmp_path, GOOD, max_calls=2)
+    scenes = [env.reset(seed=s)[1]["abstraction"] for s in range(4)]
+    results = [prop.propose(a) for a in scenes]
+    assert [r.valid for r in results] == [True, True, False, False]
+    assert results[2].reason.startswith("budget: call budget")
+    assert sum("budget" in r.message for r in caplog.records) == 1
+    assert prop.calls == 2
+
+
+def test_cost_budget(tmp_path, key, abstraction, env):
+    prop = _proposer(tmp_path, GOOD, max_cost_usd=1e-9)
+    assert prop.propose(abstraction).valid  # the first call spends the budget
+    assert prop.propose(env.reset(seed=5)[1]["abstraction"]).reason.startswith("budget: cost budget")
+
+
+def test_cache_hits_skip_the_call(tmp_path, key, abstraction):
+    cache = ProposalCache(tmp_path / "c.sqlite")
+    prop = _proposer(tmp_path, GOOD, cache=cache)
+    a, b = prop.propose(abstraction), prop.propose(abstraction)
+    assert not a.cache_hit and b.cache_hit and b.raw == a.raw
+    assert prop.calls == 1 and cache.hits == 1 and cache.misses == 1
+    again = ProposalCache(tmp_path / "c.sqlite")  # persistent across processes/runs
+    prop2 = _proposer(tmp_path, "not used", cache=again)
+    assert prop2.propose(abstraction).cache_hit and prop2.calls == 0
+
+
+def test_records_hold_everything_but_the_secret(tmp_path, key, abstraction):
+    prop = _proposer(tmp_path, f'{GOOD} (my key is {SECRET})')
+    prop.propose(abstraction)
+    prop.close()
+    text = (tmp_path / "p.jsonl").read_text()
+    assert SECRET not in text and "***" in text
+    rec = json.loads(text.splitlines()[0])
+    assert {"prompt_hash", "raw", "primitive", "valid", "reason", "latency_s", "tokens_in", "tokens_out", "cost_usd", "cache_hit"} <= set(rec)
+    assert rec["primitive"]["name"] == "grasp"
+
+
+def test_non_llm_proposers_share_the_interface(abstraction):
+    h = HeuristicProposer().propose(abstraction)
+    assert h.valid and h.primitive.name == "grasp"  # low occlusion: grasp along a free axis
+    r1 = [RandomProposer(seed=3).propose(abstraction).primitive for _ in range(1)]
+    r2 = [RandomProposer(seed=3).propose(abstraction).primitive for _ in range(1)]
+    assert r1 == r2

@@ -1,0 +1,120 @@
+"""Real backends: the embedded Gemma through litellm's custom provider, and litellm's openai/
+provider against llama_cpp.server started on loopback by the test."""
+
+import socket
+import subprocess
+import sys
+import time
+import urllib.request
+
+import pytest
+
+from prompted_explore.guidance.backends import LiteLLMBackend
+from prompted_explore.guidance.contract import parse_answer
+from prompted_explore.guidance.embedded import model_path
+from prompted_explore.guidance.factory import build_proposer, load_proposer_config
+from prompted_explore.guidance.prompt import PromptTemplate
+from prompted_explore.guidance.proposers import LLMProposer
+
+
+@pytest.fixture(scope="module")
+def scenes(env):
+    return {lv: env.reset(seed=3, options={"occlusion": lv})[1]["abstraction"] for lv in ("low", "high")}
+
+
+@pytest.fixture(scope="module")
+def embedded(tmp_path_factory):
+    prop = build_proposer(load_proposer_config("embedded"), tmp_path_factory.mktemp("emb"))
+    yield prop
+    prop.close()
+
+
+def test_embedded_end_to_end(embedded, scenes):
+    low = embedded.propose(scenes["low"])
+    assert low.valid, low.reason
+    assert low.primitive.name == "grasp"
+    high = embedded.propose(scenes["high"])
+    assert high.valid, high.reason
+    assert high.primitive.name == "push"  # boxed in: the model picks the clearing push
+    assert high.tokens_in > 100 and high.tokens_out > 10 and high.cost_usd == 0.0
+
+
+def test_embedded_schema_constrained_decoding(scenes):
+    from prompted_explore.guidance import embedded as emb
+
+    emb.register()
+    be = LiteLLMBackend(model="embedded/gemma-3-270m", max_tokens=64, response_format="json_schema")
+    prop = LLMProposer(be, PromptTemplate.load("compact_v1"))
+    p = prop.propose(scenes["low"])
+    assert p.primitive is not None, p.reason  # the grammar guarantees the contract's shape
+
+
+def _free_port() -> int:
+    with socket.socket() as s:
+        s.bind(("127.0.0.1", 0))
+        return s.getsockname()[1]
+
+
+@pytest.fixture(scope="module")
+def llama_server(tmp_path_factory):
+    port = _free_port()
+    log = (tmp_path_factory.mktemp("server") / "server.log").open("w+")  # a pipe would fill up and block it
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "llama_cpp.server", "--model", str(model_path()), "--host", "127.0.0.1",
+         "--port", str(port), "--n_ctx", "2048", "--n_threads", "2", "--model_alias", "gemma"],
+        stdout=log, stderr=subprocess.STDOUT,
+    )
+    url = f"http://127.0.0.1:{port}/v1"
+    for _ in range(120):  # up to ~60 s for the server to come up
+        if proc.poll() is not None:
+            log.seek(0)
+            pytest.fail(f"llama_cpp.server exited: {log.read()[-2000:]}")
+        try:
+            urllib.request.urlopen(url + "/models", timeout=1)
+            break
+        except OSError:
+            time.sleep(0.5)
+    else:
+        proc.kill()
+        pytest.fail("llama_cpp.server did not answer")
+    yield url
+    proc.terminate()
+    proc.wait(timeout=10)
+    log.close()
+
+
+def test_openai_compatible_server_round_trip(llama_server, scenes, tmp_path):
+    cfg = load_proposer_config("openai_compatible")
+    cfg.update(model="openai/gemma", api_base=llama_server, response_format="json_schema", stop=None)
+    prop = build_proposer(cfg, tmp_path)
+    p = prop.propose(scenes["low"])
+    assert p.primitive is not None, p.reason
+    assert parse_answer(p.raw) == p.primitive
+    assert p.tokens_in > 100
+    prop.close()
+
+
+def test_server_key_never_reaches_records_and_cache_hits(llama_server, scenes, tmp_path, monkeypatch):
+    secret = "sk" + "-local-SECRET-abcdef0123456789"
+    monkeypatch.setenv("LLM_API_KEY", secret)
+    cfg = load_proposer_config("openai_compatible")
+    cfg.update(model="openai/gemma", api_base=llama_server, api_key_env="LLM_API_KEY", max_calls=1)
+    prop = build_proposer(cfg, tmp_path)
+    first = prop.propose(scenes["low"])
+    second = prop.propose(scenes["low"])  # identical request: served from the SQLite cache
+    third = prop.propose(scenes["high"])  # a new request beyond the call budget
+    prop.close()
+    assert not first.cache_hit and second.cache_hit and second.raw == first.raw
+    assert third.reason.startswith("budget")
+    for path in tmp_path.rglob("*"):
+        if path.is_file():
+            assert secret.encode() not in path.read_bytes(), path
+
+
+def test_unreachable_server_is_no_proposal(scenes, tmp_path):
+    cfg = load_proposer_config("openai_compatible")
+    cfg.update(model="openai/gemma", api_base=f"http://127.0.0.1:{_free_port()}/v1", num_retries=1, timeout_s=2)
+    prop = build_proposer(cfg, tmp_path)
+    p = prop.propose(scenes["low"])
+    assert not p.valid and p.reason.startswith("backend:")
+    assert prop.failures == 1

@@ -1,0 +1,80 @@
+import numpy as np
+import pytest
+
+from prompted_explore.envs.primitive_schema import Primitive, action_to_primitive
+from prompted_explore.guidance.mixer import EpsilonGreedyMixer
+from prompted_explore.guidance.proposers import Proposal
+from prompted_explore.guidance.schedule import EpsilonSchedule
+
+
+@pytest.mark.parametrize("kind", ["linear", "exponential", "step", "constant"])
+def test_schedules_start_at_eps0_and_reach_zero_at_t_guide(kind):
+    s = EpsilonSchedule(t_guide=1000, eps0=0.8, kind=kind)
+    assert s(0) == pytest.approx(0.8)
+    values = [s(t) for t in range(0, 1200, 10)]
+    assert all(a >= b for a, b in zip(values, values[1:]))  # never increases
+    assert s(999) > 0.0 and s(1000) == 0.0 and s(10**6) == 0.0
+
+
+def test_linear_is_the_default_and_halfway_is_half():
+    s = EpsilonSchedule(t_guide=5000)
+    assert s.kind == "linear" and s(2500) == pytest.approx(0.5)
+
+
+def test_zero_window_never_guides():
+    assert EpsilonSchedule(t_guide=0)(0) == 0.0
+
+
+@pytest.mark.parametrize("kw", [{"t_guide": -1}, {"t_guide": 10, "eps0": 1.5}, {"t_guide": 10, "kind": "cosine"}])
+def test_bad_schedule_is_rejected(kw):
+    with pytest.raises(ValueError):
+        EpsilonSchedule(**kw)
+
+
+class CountingProposer:  # a test double: the product's proposers are tested elsewhere
+    def __init__(self, valid=True):
+        self.calls = 0
+        self.valid = valid
+
+    def propose(self, abstraction):
+        self.calls += 1
+        prim = Primitive("grasp", {"x": 0.65, "y": 0.0, "z": 0.025, "yaw": 0.1})
+        return Proposal(prim if self.valid else None, self.valid, "ok" if self.valid else "contract: x", "stub")
+
+
+def test_mixer_uses_valid_proposals_and_never_calls_after_t_guide():
+    prop = CountingProposer()
+    mixer = EpsilonGreedyMixer(prop, EpsilonSchedule(t_guide=200, eps0=1.0), seed=1)
+    policy = np.full(9, -0.5, dtype=np.float32)
+    sources = [mixer.act(t, {}, policy).source for t in range(400)]
+    assert sources[0] == "llm"
+    assert all(s == "policy" for s in sources[200:])
+    assert prop.calls == mixer.counts["asked"] == sources.count("llm")
+    assert 60 < prop.calls < 140  # linear: about half of the window
+    d = mixer.act(5, {}, policy)
+    if d.source == "llm":
+        assert action_to_primitive(d.action).name == "grasp"
+        assert np.allclose(d.action[5:9], policy[5:9])  # the unused head is the policy's
+
+
+def test_invalid_proposals_fall_back_to_the_policy():
+    prop = CountingProposer(valid=False)
+    mixer = EpsilonGreedyMixer(prop, EpsilonSchedule(t_guide=100, eps0=1.0, kind="constant"), seed=0)
+    policy = np.zeros(9, dtype=np.float32)
+    d = mixer.act(3, {}, policy)
+    assert d.source == "policy" and d.asked and np.array_equal(d.action, policy)
+    assert mixer.counts["fallback"] == 1
+
+
+def test_mixer_coin_is_seeded_and_restorable():
+    a = EpsilonGreedyMixer(CountingProposer(), EpsilonSchedule(t_guide=100), seed=7)
+    b = EpsilonGreedyMixer(CountingProposer(), EpsilonSchedule(t_guide=100), seed=7)
+    pol = np.zeros(9, dtype=np.float32)
+    sa = [a.act(t, {}, pol).source for t in range(50)]
+    state = a.state()
+    rest_a = [a.act(t, {}, pol).source for t in range(50, 100)]
+    sb = [b.act(t, {}, pol).source for t in range(50)]
+    assert sa == sb
+    c = EpsilonGreedyMixer(CountingProposer(), EpsilonSchedule(t_guide=100), seed=0)
+    c.load_state(state)
+    assert [c.act(t, {}, pol).source for t in range(50, 100)] == rest_a
