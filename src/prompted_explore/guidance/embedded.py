@@ -15,6 +15,7 @@ vocabulary, so the default relies on the strict parser instead.
 
 from __future__ import annotations
 
+import atexit
 import threading
 import time
 from pathlib import Path
@@ -118,6 +119,18 @@ def make_handler(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = Tr
             return model_response
 
     return EmbeddedLlama()
+
+
+def _close_all() -> None:
+    """Free llama contexts before interpreter teardown (their __del__ fails once modules are gone)."""
+    for handler in _registered.values():
+        llm = getattr(handler, "_llm", None)
+        if llm is not None:
+            llm.close()
+            handler._llm = None
+
+
+atexit.register(_close_all)
 
 
 def register(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = True, seed: int = 0):
