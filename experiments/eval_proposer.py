@@ -29,7 +29,7 @@ from prompted_explore.envs.primitive_schema import primitive_to_action
 from prompted_explore.envs.scene import LEVELS
 from prompted_explore.guidance.factory import build_proposer, load_proposer_config
 
-CONFIGS = {"random", "heuristic", "embedded", "gpt4o_mini", "openai_compatible"}
+CONFIGS = {"random", "heuristic", "embedded", "embedded_json_schema", "gpt4o_mini", "openai_compatible"}
 
 
 def free_gap(ab: dict) -> float:

@@ -1,0 +1,80 @@
+"""Push-first reward shaping, Eq. (1) of the paper, as a gymnasium wrapper (training only).
+
+    r_t = r_task,t
+          + w_push(tau) * 1{c_t = push} * 1{cnt_push < N_push}
+          - (kappa_0 + kappa_tax * 1{cnt_grasp >= B_grasp}) * 1{c_t = grasp}
+          + w_time * (-lambda_time * (1 + eta * tau / T_max))
+          + w_ws * phi_ws(s_{t+1})
+    w_push(tau) = lambda_0 * max(0, 1 - tau / tau_cut)
+
+tau is the within-episode step index of the action (0 for the first), cnt_push the early-push bonuses
+already paid this episode, cnt_grasp the grasp attempts before this one, phi_ws(s') = -(number of
+blocks that left the workspace with this step) <= 0. Counters reset with the episode.
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+
+import gymnasium as gym
+
+
+@dataclass(frozen=True)
+class PushFirstConfig:
+    lambda_0: float = 0.2
+    tau_cut: float = 3.0
+    n_push: int = 2
+    kappa_0: float = 0.02
+    kappa_tax: float = 0.1
+    b_grasp: int = 2
+    w_time: float = 1.0
+    lambda_time: float = 0.01
+    eta: float = 1.0
+    t_max: int = 10
+    w_ws: float = 0.1
+
+    def __post_init__(self) -> None:
+        if self.tau_cut <= 0 or self.t_max <= 0:
+            raise ValueError("tau_cut and t_max must be > 0")
+        if self.n_push < 0 or self.b_grasp < 0:
+            raise ValueError("n_push and b_grasp must be >= 0")
+
+
+def shaped_reward(cfg: PushFirstConfig, r_task: float, is_push: bool, tau: int, cnt_push: int, cnt_grasp: int,
+                  blocks_left_workspace: int) -> tuple[float, dict]:
+    """Eq. (1): the shaped reward and its terms."""
+    w_push = cfg.lambda_0 * max(0.0, 1.0 - tau / cfg.tau_cut)
+    push_bonus = w_push if (is_push and cnt_push < cfg.n_push) else 0.0
+    grasp_cost = 0.0 if is_push else cfg.kappa_0 + (cfg.kappa_tax if cnt_grasp >= cfg.b_grasp else 0.0)
+    time_term = cfg.w_time * (-cfg.lambda_time * (1.0 + cfg.eta * tau / cfg.t_max))
+    ws_term = cfg.w_ws * (-float(blocks_left_workspace))
+    total = r_task + push_bonus - grasp_cost + time_term + ws_term
+    return total, {"r_task": r_task, "push_bonus": push_bonus, "grasp_cost": grasp_cost, "time": time_term, "workspace": ws_term}
+
+
+class PushFirstShaping(gym.Wrapper):
+    """Replaces the env's reward with Eq. (1); ``info['shaping']`` holds the terms and the task reward."""
+
+    def __init__(self, env: gym.Env, config: PushFirstConfig | None = None) -> None:
+        super().__init__(env)
+        self.cfg = config or PushFirstConfig()
+        self._tau = 0
+        self._cnt_push = 0
+        self._cnt_grasp = 0
+
+    def reset(self, **kwargs):
+        self._tau = self._cnt_push = self._cnt_grasp = 0
+        return self.env.reset(**kwargs)
+
+    def step(self, action):
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        is_push = info["primitive"] == "push"
+        r_task = self.env.unwrapped.cfg.task.success_reward if info["success"] else 0.0
+        total, terms = shaped_reward(self.cfg, r_task, is_push, self._tau, self._cnt_push, self._cnt_grasp, len(info["left_workspace"]))
+        if terms["push_bonus"] > 0:
+            self._cnt_push += 1
+        if not is_push:
+            self._cnt_grasp += 1
+        self._tau += 1
+        info = {**info, "shaping": {**terms, "env_reward": reward, "config": asdict(self.cfg)}}
+        return obs, float(total), terminated, truncated, info
