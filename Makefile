@@ -6,7 +6,8 @@ PY := $(VENV)/bin/python
 STAMP := $(VENV)/.installed
 
 .DEFAULT_GOAL := help
-.PHONY: help install demo test test-all lint bench eval-scenes scenes clean
+ARGS ?=
+.PHONY: help install train demo test test-all lint bench eval-scenes scenes clean
 
 help: ## show this help
 	@grep -hE '^[a-zA-Z_-]+:.*?## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*?## "}; {printf "  \033[36m%-12s\033[0m %s\n", $$1, $$2}'
@@ -25,7 +26,10 @@ $(STAMP): pyproject.toml
 
 install: $(STAMP) ## create .venv and install the package with its dev extra
 
-demo: $(STAMP) ## main job: render one heuristic episode (high occlusion) to outputs/demo/episode.gif
+train: $(STAMP) ## main job: LLM+SAC+push-first shaping, embedded LLM, quick budget (ARGS="budget=paper seed=1" ...)
+	$(PY) -m prompted_explore.train $(ARGS)
+
+demo: $(STAMP) ## render one heuristic episode (high occlusion) to outputs/demo/episode.gif
 	$(PY) -m prompted_explore.demo --occlusion high --seed 0
 
 test: $(STAMP) ## fast test tier (< 10 min on 2 cores)

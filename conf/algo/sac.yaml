@@ -1,0 +1,13 @@
+# SAC (stable-baselines3), shared by every method: only collection (LLM mixing) differs.
+name: sac
+learning_rate: 3.0e-4
+buffer_size: 100000
+batch_size: 256
+learning_starts: 500
+gamma: 0.95
+tau: 0.005
+train_freq: 1
+gradient_steps: 1
+net_arch: [256, 256]
+ent_coef: auto
+torch_threads: 1   # measured: 2 threads were ~10x slower on this 2-core machine

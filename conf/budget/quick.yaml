@@ -1,0 +1,9 @@
+# Smoke-scale run of the whole pipeline (minutes on 2 cores). Not a result.
+name: quick
+total_steps: 2000
+t_guide: 500          # guidance window of this budget (guidance=window)
+eval_every: 500
+eval_episodes: 15
+final_eval_episodes: 30
+eval_scene_files: false
+thresholds: [0.5, 0.7, 0.9]

@@ -1,0 +1,6 @@
+# @package _global_
+# python -m prompted_explore.train experiment=llm_sac_sparse   (ablation: LLM guidance, sparse reward only)
+defaults:
+  - override /guidance: window
+  - override /shaping: none
+method: llm_sac_sparse

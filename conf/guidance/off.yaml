@@ -1,0 +1,2 @@
+name: off
+t_guide: 0

@@ -1,0 +1,6 @@
+# Guidance window: epsilon annealed linearly from eps0 to 0 over the first t_guide env steps.
+# t_guide follows the budget (paper: 5,000, the paper's window; quick: 500); sweep it with guidance.t_guide=...
+name: window
+t_guide: ${budget.t_guide}
+eps0: 1.0
+schedule: linear

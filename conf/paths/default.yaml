@@ -1,0 +1,2 @@
+root: ${hydra:runtime.cwd}
+output_dir: ${hydra:runtime.output_dir}

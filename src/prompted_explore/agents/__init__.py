@@ -1,0 +1,1 @@
+"""Learners: SAC with LLM-guided collection (objective untouched)."""

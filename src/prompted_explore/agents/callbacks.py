@@ -1,0 +1,90 @@
+"""Training callback: progress bar, rolling training success, guidance counters, periodic
+deterministic evaluation and time-to-success — all logged to MLflow in batched, asynchronous calls
+under the fixed metric names the analysis reads."""
+
+from __future__ import annotations
+
+import time
+from collections import deque
+
+import numpy as np
+from stable_baselines3.common.callbacks import BaseCallback
+
+from prompted_explore.evaluation.evaluator import evaluate_policy, metrics_from_summary
+from prompted_explore.tracking.mlflow_store import import_mlflow
+
+
+class TrainingCallback(BaseCallback):
+    def __init__(self, eval_env, eval_every: int, eval_episodes: int, thresholds, seed: int, total_steps: int,
+                 log_every: int = 100, progress: bool = True) -> None:
+        super().__init__()
+        self.eval_env = eval_env
+        self.eval_every = eval_every
+        self.eval_episodes = eval_episodes
+        self.thresholds = sorted(float(t) for t in thresholds)
+        self.reached: dict[float, int] = {}
+        self.seed = seed
+        self.total_steps = total_steps
+        self.log_every = log_every
+        self.progress = progress
+        self.recent = deque(maxlen=50)
+        self.history: list[dict] = []
+        self._bar = None
+        self._t0 = 0.0
+        self._last_log = (0, 0.0)
+
+    def _on_training_start(self) -> None:
+        self._t0 = time.perf_counter()
+        self._last_log = (self.num_timesteps, self._t0)
+        if self.progress:
+            from tqdm import tqdm
+
+            self._bar = tqdm(total=self.total_steps, initial=self.num_timesteps, unit="step", dynamic_ncols=True)
+
+    def _policy(self):
+        model = self.model
+        return lambda obs, info: model.predict(obs, deterministic=True)[0]
+
+    def evaluate(self, episodes: int) -> dict:
+        summary, _ = evaluate_policy(self._policy(), self.eval_env, episodes, self.seed)
+        metrics = metrics_from_summary(summary)
+        for thr in self.thresholds:
+            if thr not in self.reached and metrics["eval/success_rate"] >= thr:
+                self.reached[thr] = self.num_timesteps
+                metrics[f"time_to_success/{thr:g}"] = self.num_timesteps
+        return metrics
+
+    def _on_step(self) -> bool:
+        mlflow = import_mlflow()
+        for info, done in zip(self.locals["infos"], self.locals["dones"]):
+            if done:
+                self.recent.append(1.0 if info.get("success") else 0.0)
+        n = self.num_timesteps
+        if n % self.log_every == 0:
+            now = time.perf_counter()
+            steps, t = self._last_log
+            src = getattr(self.model, "action_sources", {})
+            metrics = {
+                "train/epsilon": float(getattr(self.model, "last_epsilon", 0.0)),
+                "train/llm_actions": float(src.get("llm", 0)),
+                "train/policy_actions": float(src.get("policy", 0)),
+                "perf/steps_per_s": (n - steps) / max(now - t, 1e-9),
+            }
+            if self.recent:
+                metrics["train/success_rate"] = float(np.mean(self.recent))
+            mlflow.log_metrics(metrics, step=n, synchronous=False)
+            self._last_log = (n, now)
+            if self._bar is not None:
+                self._bar.set_postfix(sps=f"{metrics['perf/steps_per_s']:.1f}", eps=f"{metrics['train/epsilon']:.2f}",
+                                      succ=f"{metrics.get('train/success_rate', 0):.2f}")
+        if self._bar is not None:
+            self._bar.update(1)
+        if self.eval_every > 0 and n % self.eval_every == 0:
+            metrics = self.evaluate(self.eval_episodes)
+            mlflow.log_metrics(metrics, step=n, synchronous=False)
+            self.history.append({"step": n, **metrics})
+        return True
+
+    def _on_training_end(self) -> None:
+        if self._bar is not None:
+            self._bar.close()

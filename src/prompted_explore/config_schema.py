@@ -1,0 +1,101 @@
+"""Structured config schemas registered in Hydra's ConfigStore: a typo fails at compose time.
+
+``env`` and ``proposer`` stay open mappings here; their own builders reject unknown keys.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import Any
+
+from hydra.core.config_store import ConfigStore
+from omegaconf import MISSING
+
+
+@dataclass
+class ShapingConf:
+    name: str = MISSING  # none | push_first
+    enabled: bool = False
+    lambda_0: float = 0.2
+    tau_cut: float = 3.0
+    n_push: int = 2
+    kappa_0: float = 0.02
+    kappa_tax: float = 0.1
+    b_grasp: int = 2
+    w_time: float = 1.0
+    lambda_time: float = 0.01
+    eta: float = 1.0
+    t_max: int = 10
+    w_ws: float = 0.1
+
+
+@dataclass
+class GuidanceConf:
+    name: str = MISSING
+    t_guide: int = 0  # env steps; 0 disables guidance
+    eps0: float = 1.0
+    schedule: str = "linear"  # linear | exponential | step | constant
+
+
+@dataclass
+class AlgoConf:
+    name: str = MISSING
+    learning_rate: float = 3e-4
+    buffer_size: int = 100_000
+    batch_size: int = 256
+    learning_starts: int = 500
+    gamma: float = 0.95
+    tau: float = 0.005
+    train_freq: int = 1
+    gradient_steps: int = 1
+    net_arch: list = field(default_factory=lambda: [256, 256])
+    ent_coef: str = "auto"
+    torch_threads: int = 1
+
+
+@dataclass
+class BudgetConf:
+    name: str = MISSING
+    total_steps: int = MISSING
+    t_guide: int = 5000  # the guidance window that guidance=window uses at this budget
+    eval_every: int = MISSING
+    eval_episodes: int = MISSING
+    final_eval_episodes: int = MISSING
+    eval_scene_files: bool = True
+    thresholds: list = field(default_factory=lambda: [0.5, 0.7, 0.9])
+
+
+@dataclass
+class LoggerConf:
+    tracking_uri: str = MISSING
+    experiment: str = "prompted-explore"
+    log_every: int = 100
+    progress_bar: bool = True
+    gif: bool = True
+
+
+@dataclass
+class PathsConf:
+    root: str = MISSING
+    output_dir: str = MISSING
+
+
+@dataclass
+class TrainConf:
+    env: dict = field(default_factory=dict)
+    shaping: ShapingConf = field(default_factory=ShapingConf)
+    guidance: GuidanceConf = field(default_factory=GuidanceConf)
+    proposer: dict = field(default_factory=dict)
+    algo: AlgoConf = field(default_factory=AlgoConf)
+    budget: BudgetConf = field(default_factory=BudgetConf)
+    logger: LoggerConf = field(default_factory=LoggerConf)
+    paths: PathsConf = field(default_factory=PathsConf)
+    experiment: Any | None = None
+    method: str = MISSING
+    seed: int = 0
+    run_name: str = MISSING
+
+
+def register() -> None:
+    cs = ConfigStore.instance()
+    cs.store(name="train_schema", node=TrainConf)

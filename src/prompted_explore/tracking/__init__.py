@@ -1,0 +1,1 @@
+"""MLflow tracking: store set-up, masked params, batched metrics, SB3 logger bridge."""

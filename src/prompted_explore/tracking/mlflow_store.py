@@ -1,0 +1,45 @@
+"""MLflow helpers. The default store is a SQLite file under the project's output folder; it and the
+experiment are created before any run (SQLite breaks on concurrent first use). Telemetry is off."""
+
+from __future__ import annotations
+
+import os
+import re
+from collections.abc import Mapping
+from pathlib import Path
+
+SECRET_KEY = re.compile(r"(api_?key|token|secret|password)", re.IGNORECASE)
+
+
+def import_mlflow():
+    os.environ.setdefault("MLFLOW_DISABLE_TELEMETRY", "true")
+    os.environ.setdefault("DO_NOT_TRACK", "true")
+    import mlflow
+
+    return mlflow
+
+
+def prepare_store(tracking_uri: str, experiment: str) -> str:
+    """Create the SQLite file's folder, the store and the experiment; returns the experiment id."""
+    mlflow = import_mlflow()
+    if tracking_uri.startswith("sqlite:///"):
+        Path(tracking_uri[len("sqlite:///"):]).parent.mkdir(parents=True, exist_ok=True)
+    mlflow.set_tracking_uri(tracking_uri)
+    exp = mlflow.get_experiment_by_name(experiment)
+    return exp.experiment_id if exp else mlflow.create_experiment(experiment)
+
+
+def flatten(cfg: Mapping, prefix: str = "") -> dict[str, str]:
+    """Nested config -> {'a.b.c': value}, secrets masked (any key naming a key/token/secret).
+
+    ``*_env`` keys name environment variables, never values, and are kept."""
+    out: dict[str, str] = {}
+    for k, v in cfg.items():
+        key = f"{prefix}{k}"
+        if isinstance(v, Mapping):
+            out.update(flatten(v, key + "."))
+        elif SECRET_KEY.search(str(k)) and not str(k).endswith("_env") and v not in (None, ""):
+            out[key] = "***"
+        else:
+            out[key] = str(v)[:500]
+    return out

@@ -1,0 +1,153 @@
+"""The training app: ``python -m prompted_explore.train [group=option ...] [experiment=NAME]``.
+
+Composes env / shaping / guidance / proposer / algo / budget / logger / paths (``conf/train.yaml``),
+trains SAC (with LLM-guided collection when the guidance window is open), evaluates on the unshaped
+task reward with the LLM off, and records everything in MLflow.
+"""
+
+from __future__ import annotations
+
+import json
+import subprocess
+from pathlib import Path
+
+import hydra
+import numpy as np
+from omegaconf import DictConfig, OmegaConf
+
+from prompted_explore.config_schema import register
+
+register()
+
+
+def build_env(cfg: DictConfig, training: bool):
+    from stable_baselines3.common.monitor import Monitor
+
+    from prompted_explore.envs.env import PushGraspEnv
+    from prompted_explore.shaping import PushFirstConfig, PushFirstShaping
+
+    env_cfg = OmegaConf.to_container(cfg.env, resolve=True)
+    if not training:
+        env_cfg["scene_files"] = []  # evaluation picks its scenes explicitly
+    env = PushGraspEnv(config=env_cfg)
+    if not training:
+        return env
+    if cfg.shaping.enabled:
+        params = {k: v for k, v in OmegaConf.to_container(cfg.shaping, resolve=True).items() if k not in ("name", "enabled")}
+        env = PushFirstShaping(env, PushFirstConfig(**params))
+    return Monitor(env)
+
+
+def build_mixer(cfg: DictConfig, output_dir: Path):
+    if cfg.guidance.t_guide <= 0:
+        return None, None
+    from prompted_explore.guidance.factory import build_proposer
+    from prompted_explore.guidance.mixer import EpsilonGreedyMixer
+    from prompted_explore.guidance.schedule import EpsilonSchedule
+
+    proposer = build_proposer(OmegaConf.to_container(cfg.proposer, resolve=True), output_dir, seed=cfg.seed)
+    schedule = EpsilonSchedule(cfg.guidance.t_guide, cfg.guidance.eps0, cfg.guidance.schedule)
+    return EpsilonGreedyMixer(proposer, schedule, seed=cfg.seed + 17), proposer
+
+
+def build_model(cfg: DictConfig, env, mixer):
+    import torch
+    from stable_baselines3.common.logger import HumanOutputFormat, Logger
+
+    from prompted_explore.agents.guided_sac import GuidedSAC
+    from prompted_explore.tracking.sb3_writer import MLflowOutputFormat
+
+    torch.set_num_threads(cfg.algo.torch_threads)
+    a = cfg.algo
+    model = GuidedSAC(
+        "MlpPolicy", env, mixer=mixer, seed=cfg.seed, device="cpu", verbose=0,
+        learning_rate=a.learning_rate, buffer_size=a.buffer_size, batch_size=a.batch_size,
+        learning_starts=a.learning_starts, gamma=a.gamma, tau=a.tau, train_freq=a.train_freq,
+        gradient_steps=a.gradient_steps, ent_coef=a.ent_coef, policy_kwargs={"net_arch": list(a.net_arch)},
+    )
+    model.set_logger(Logger(folder=None, output_formats=[MLflowOutputFormat()]))
+    _ = HumanOutputFormat  # SB3's console logger stays available to users who add it
+    return model
+
+
+def git_commit(root: str) -> str:
+    try:
+        return subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def train(cfg: DictConfig) -> dict:
+    from prompted_explore.agents.callbacks import TrainingCallback
+    from prompted_explore.envs.rendering import record_episode
+    from prompted_explore.envs.scene import load_scene_dir
+    from prompted_explore.evaluation.evaluator import evaluate_policy, metrics_from_summary
+    from prompted_explore.tracking.mlflow_store import flatten, import_mlflow, prepare_store
+
+    out = Path(cfg.paths.output_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    mlflow = import_mlflow()
+    exp_id = prepare_store(cfg.logger.tracking_uri, cfg.logger.experiment)
+    resolved = OmegaConf.to_container(cfg, resolve=True)
+    with mlflow.start_run(experiment_id=exp_id, run_name=cfg.run_name) as run:
+        mlflow.log_params(flatten(resolved))
+        mlflow.set_tags({"method": cfg.method, "seed": str(cfg.seed), "git_commit": git_commit(cfg.paths.root)})
+        (out / "config.yaml").write_text(OmegaConf.to_yaml(resolved))
+        mlflow.log_artifact(str(out / "config.yaml"))
+        env = build_env(cfg, training=True)
+        eval_env = build_env(cfg, training=False)
+        mixer, proposer = build_mixer(cfg, out)
+        model = build_model(cfg, env, mixer)
+        cb = TrainingCallback(eval_env, cfg.budget.eval_every, cfg.budget.eval_episodes, cfg.budget.thresholds,
+                              cfg.seed, cfg.budget.total_steps, cfg.logger.log_every, cfg.logger.progress_bar)
+        model.learn(total_timesteps=cfg.budget.total_steps, callback=cb)
+        # final evaluation: deterministic, LLM off, unshaped reward, seeded scenes + the shipped scene files
+        scenes = []
+        if cfg.budget.eval_scene_files:
+            scenes = load_scene_dir(Path(cfg.paths.root) / "experiments" / "scenes")
+        policy = lambda obs, info: model.predict(obs, deterministic=True)[0]  # noqa: E731
+        summary, rows = evaluate_policy(policy, eval_env, cfg.budget.final_eval_episodes, cfg.seed, scenes)
+        final = {f"final/{k.split('/', 1)[1]}": v for k, v in metrics_from_summary(summary).items()}
+        final.update(metrics_from_summary(summary))
+        sources = dict(model.action_sources)
+        final["train/llm_actions"] = float(sources.get("llm", 0))
+        mlflow.log_metrics(final, step=cfg.budget.total_steps)
+        import csv
+
+        with (out / "final_eval.csv").open("w", newline="") as f:
+            w = csv.DictWriter(f, fieldnames=sorted({k for r in rows for k in r}))
+            w.writeheader()
+            w.writerows(rows)
+        mlflow.log_artifact(str(out / "final_eval.csv"))
+        (out / "eval_history.json").write_text(json.dumps(cb.history, indent=1))
+        mlflow.log_artifact(str(out / "eval_history.json"))
+        model.save(out / "model.zip")
+        mlflow.log_artifact(str(out / "model.zip"))
+        if proposer is not None:
+            proposer.close()
+            if (out / "proposals.jsonl").exists():
+                mlflow.log_artifact(str(out / "proposals.jsonl"))
+        if cfg.logger.gif:
+            from prompted_explore.envs.env import PushGraspEnv
+
+            genv = PushGraspEnv(render_mode="rgb_array")
+            record_episode(genv, policy, out / "episode.gif", seed=cfg.seed, options={"occlusion": "high"})
+            genv.close()
+            mlflow.log_artifact(str(out / "episode.gif"))
+        mlflow.flush_async_logging() if hasattr(mlflow, "flush_async_logging") else None
+        result = {"run_id": run.info.run_id, "success_rate": summary["all"]["success_rate"],
+                  "avg_steps": summary["all"]["avg_steps"], "action_sources": sources}
+    env.close()
+    eval_env.close()
+    print(json.dumps(result))
+    return result
+
+
+@hydra.main(version_base="1.3", config_path="../../conf", config_name="train")
+def main(cfg: DictConfig) -> float:
+    np.seterr(all="ignore")
+    return float(train(cfg)["success_rate"])
+
+
+if __name__ == "__main__":
+    main()

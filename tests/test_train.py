@@ -1,0 +1,96 @@
+"""The Hydra training app: every group and experiment composes; smoke runs write the named metrics
+to a temporary MLflow store; the same seed gives the same evaluation."""
+
+from pathlib import Path
+
+import pytest
+from hydra import compose, initialize_config_dir
+from hydra.core.global_hydra import GlobalHydra
+from omegaconf import OmegaConf, open_dict
+
+from prompted_explore.config_schema import register
+
+CONF = Path(__file__).resolve().parents[1] / "conf"
+EXPERIMENTS = sorted(p.stem for p in (CONF / "experiment").glob("*.yaml"))
+
+
+def _compose(overrides, tmp_path=None):
+    register()
+    GlobalHydra.instance().clear()
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        cfg = compose("train", overrides=overrides, return_hydra_config=tmp_path is not None)
+    if tmp_path is not None:
+        with open_dict(cfg):
+            cfg.paths.root = str(Path(__file__).resolve().parents[1])
+            cfg.paths.output_dir = str(tmp_path / "run")
+            cfg.logger.tracking_uri = f"sqlite:///{tmp_path}/mlflow.db"
+            del cfg["hydra"]
+    return cfg
+
+
+@pytest.mark.parametrize("experiment", EXPERIMENTS)
+def test_every_experiment_composes(experiment):
+    cfg = _compose([f"experiment={experiment}"])
+    assert cfg.method == experiment
+    assert cfg.algo.net_arch == [256, 256]  # shared by every method
+
+
+@pytest.mark.parametrize(
+    "override",
+    ["shaping=none", "guidance=off", "proposer=heuristic", "proposer=random", "proposer=gpt4o_mini",
+     "proposer=openai_compatible", "proposer=embedded_json_schema", "budget=paper"],
+)
+def test_every_group_option_composes(override):
+    assert _compose([override]) is not None
+
+
+def test_typo_fails_at_compose_time():
+    from hydra.errors import ConfigCompositionException
+
+    with pytest.raises(ConfigCompositionException):
+        _compose(["budget.total_step=10"])
+
+
+def _smoke(tmp_path, extra):
+    from prompted_explore.train import train
+
+    cfg = _compose(["budget=quick", "budget.total_steps=240", "budget.eval_every=120", "budget.eval_episodes=3",
+                    "budget.final_eval_episodes=3", "algo.learning_starts=60", "algo.batch_size=32",
+                    "logger.log_every=60", "logger.progress_bar=false", "logger.gif=false", *extra], tmp_path)
+    return cfg, train(cfg)
+
+
+def _metrics(tmp_path, run_id):
+    import mlflow
+
+    client = mlflow.tracking.MlflowClient(tracking_uri=f"sqlite:///{tmp_path}/mlflow.db")
+    return client.get_run(run_id).data, client
+
+
+@pytest.mark.parametrize("experiment", ["heuristic_sac_shaping", "sac_sparse"])
+def test_smoke_run_writes_the_named_metrics(tmp_path, experiment):
+    extra = ["guidance.t_guide=150"] if experiment != "sac_sparse" else []
+    cfg, res = _smoke(tmp_path, [f"experiment={experiment}", *extra])
+    data, client = _metrics(tmp_path, res["run_id"])
+    for name in ("eval/success_rate", "eval/success_rate/low", "train/epsilon", "train/llm_actions", "perf/steps_per_s",
+                 "final/success_rate"):
+        assert name in data.metrics, name
+    assert any(k.startswith("losses/") for k in data.metrics)
+    assert data.params["method"] == experiment
+    arts = {a.path for a in client.list_artifacts(res["run_id"])}
+    assert {"config.yaml", "final_eval.csv", "model.zip"} <= arts
+    if experiment == "heuristic_sac_shaping":
+        assert res["action_sources"]["llm"] > 0
+        assert "proposals.jsonl" in arts
+    else:
+        assert res["action_sources"].get("llm", 0) == 0
+
+
+def test_same_seed_same_eval(tmp_path):
+    _, a = _smoke(tmp_path / "a", ["experiment=sac_shaping", "seed=3"])
+    _, b = _smoke(tmp_path / "b", ["experiment=sac_shaping", "seed=3"])
+    da, _ = _metrics(tmp_path / "a", a["run_id"])
+    db, _ = _metrics(tmp_path / "b", b["run_id"])
+    assert da.metrics["eval/success_rate"] == db.metrics["eval/success_rate"]
+    assert a["success_rate"] == b["success_rate"]
+    assert OmegaConf is not None
