@@ -5,6 +5,7 @@ defaults:
   - shaping: push_first
   - guidance: window
   - proposer: embedded
+  - gate: none
   - algo: sac
   - budget: quick
   - logger: mlflow

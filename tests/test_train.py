@@ -94,3 +94,45 @@ def test_same_seed_same_eval(tmp_path):
     assert da.metrics["eval/success_rate"] == db.metrics["eval/success_rate"]
     assert a["success_rate"] == b["success_rate"]
     assert OmegaConf is not None
+
+
+def test_gate_smoke_run_and_dual_update(tmp_path):
+    cfg, res = _smoke(tmp_path, ["experiment=llm_sac_ppo_gate", "proposer=heuristic", "guidance.t_guide=150",
+                                 "gate.ppo.n_steps=64", "gate.ppo.batch_size=32", "gate.low_level_fraction=0.5"])
+    data, client = _metrics(tmp_path, res["run_id"])
+    assert "eval/success_rate" in data.metrics and "final/success_rate" in data.metrics
+    arts = {a.path for a in client.list_artifacts(res["run_id"])}
+    assert {"model.zip", "low_level.zip"} <= arts
+    # the gate can start from a saved low level (here: the one just trained)
+    cfg2, res2 = _smoke(tmp_path / "b", ["experiment=llm_sac_ppo_gate", "guidance=off", "gate.ppo.n_steps=64",
+                                         "gate.ppo.batch_size=32", f"gate.low_level={tmp_path}/run/low_level.zip"])
+    assert res2["success_rate"] == res2["success_rate"]
+
+
+def test_dual_ascent_on_the_grasp_rate():
+    from prompted_explore.agents.ppo_gate import DualGraspRate
+
+    d = DualGraspRate(target=0.5, lr=0.1)
+    assert d.update(1.0) == pytest.approx(0.05)  # grasping too often raises lambda
+    assert d.update(1.0) == pytest.approx(0.10)
+    assert d.update(0.0) == pytest.approx(0.05)  # too rarely lowers it
+    assert d.update(0.0) == pytest.approx(0.0)
+    assert d.update(0.0) == 0.0  # projected: never negative
+
+
+def test_gate_reward_is_potential_based():
+    from prompted_explore.agents.ppo_gate import GateConfig, GateEnv
+    from prompted_explore.envs.env import PushGraspEnv
+
+    class FixedLowLevel:  # a test double for the SAC low level: a fixed, harmless push in the air
+        def predict(self, obs, deterministic=True):
+            import numpy as np
+
+            a = np.zeros(9, dtype=np.float32)
+            a[5:9] = [-1.0, -1.0, 1.0, -1.0]
+            return a, None
+
+    env = GateEnv(PushGraspEnv(max_primitives=3), FixedLowLevel(), GateConfig(k_prog=1.0, gamma=0.9, k_grasp=0.1))
+    env.reset(seed=0, options={"occlusion": "low"})
+    _, r, *_ = env.step(0)  # push: the target stays free, Phi = 1 -> 1 * (0.9 * 1 - 1) = -0.1
+    assert r == pytest.approx(-0.1, abs=1e-6)

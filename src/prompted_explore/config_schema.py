@@ -6,7 +6,7 @@
 from __future__ import annotations
 
 from dataclasses import dataclass, field
-from typing import Any
+from typing import Any, Optional
 
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
@@ -81,16 +81,42 @@ class PathsConf:
 
 
 @dataclass
+class PPOConf:
+    n_steps: int = 256
+    batch_size: int = 64
+    n_epochs: int = 10
+    learning_rate: float = 3e-4
+    ent_coef: float = 0.01
+    net_arch: list = field(default_factory=lambda: [64, 64])
+
+
+@dataclass
+class GateConf:
+    name: str = MISSING  # none | ppo
+    enabled: bool = False
+    k_prog: float = 0.5
+    k_grasp: float = 0.02
+    target_grasp_rate: float = 0.5
+    dual_lr: float = 0.05
+    lambda_init: float = 0.0
+    clearance: float = 0.04
+    low_level: Optional[str] = None  # path to a SAC .zip or runs:/<run_id>/model.zip; None: train it first
+    low_level_fraction: float = 0.7  # share of the budget for the low-level SAC when it is trained here
+    ppo: PPOConf = field(default_factory=PPOConf)
+
+
+@dataclass
 class TrainConf:
     env: dict = field(default_factory=dict)
     shaping: ShapingConf = field(default_factory=ShapingConf)
     guidance: GuidanceConf = field(default_factory=GuidanceConf)
     proposer: dict = field(default_factory=dict)
+    gate: GateConf = field(default_factory=GateConf)
     algo: AlgoConf = field(default_factory=AlgoConf)
     budget: BudgetConf = field(default_factory=BudgetConf)
     logger: LoggerConf = field(default_factory=LoggerConf)
     paths: PathsConf = field(default_factory=PathsConf)
-    experiment: Any | None = None
+    experiment: Optional[Any] = None
     method: str = MISSING
     seed: int = 0
     run_name: str = MISSING

@@ -77,6 +77,49 @@ def git_commit(root: str) -> str:
         return "unknown"
 
 
+def load_low_level(ref: str):
+    """A SAC low-level controller from a path or an MLflow artifact URI (runs:/<id>/model.zip)."""
+    from stable_baselines3 import SAC
+
+    if ref.startswith("runs:/"):
+        from prompted_explore.tracking.mlflow_store import import_mlflow
+
+        ref = import_mlflow().artifacts.download_artifacts(ref)
+    if not Path(ref).exists():
+        raise FileNotFoundError(f"gate.low_level: no model at {ref}")
+    return SAC.load(ref, device="cpu")
+
+
+def train_gate(cfg: DictConfig, low_level, mixer, eval_env, steps: int, offset: int, reached: dict):
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.monitor import Monitor
+
+    from prompted_explore.agents.callbacks import TrainingCallback
+    from prompted_explore.agents.ppo_gate import GateConfig, GateEnv, GatePolicy
+    from prompted_explore.envs.env import PushGraspEnv
+
+    g = cfg.gate
+    gate_cfg = GateConfig(k_prog=g.k_prog, k_grasp=g.k_grasp, gamma=cfg.algo.gamma, target_grasp_rate=g.target_grasp_rate,
+                          dual_lr=g.dual_lr, lambda_init=g.lambda_init, clearance=g.clearance)
+    base = PushGraspEnv(config=OmegaConf.to_container(cfg.env, resolve=True))
+    env = GateEnv(base, low_level, gate_cfg, mixer)
+    if mixer is not None:
+        env.t = offset  # the guidance window counts env steps of the whole method
+    gate = PPO("MlpPolicy", Monitor(env), seed=cfg.seed, device="cpu", verbose=0, gamma=cfg.algo.gamma,
+               n_steps=g.ppo.n_steps, batch_size=g.ppo.batch_size, n_epochs=g.ppo.n_epochs,
+               learning_rate=g.ppo.learning_rate, ent_coef=g.ppo.ent_coef, policy_kwargs={"net_arch": list(g.ppo.net_arch)})
+    from stable_baselines3.common.logger import Logger
+
+    from prompted_explore.tracking.sb3_writer import MLflowOutputFormat
+
+    gate.set_logger(Logger(folder=None, output_formats=[MLflowOutputFormat()]))
+    cb = TrainingCallback(eval_env, cfg.budget.eval_every, cfg.budget.eval_episodes, cfg.budget.thresholds, cfg.seed,
+                          offset + steps, cfg.logger.log_every, cfg.logger.progress_bar,
+                          make_policy=lambda: GatePolicy(gate, low_level), step_offset=offset, reached=reached)
+    gate.learn(total_timesteps=steps, callback=cb)
+    return gate, env, cb
+
+
 def train(cfg: DictConfig) -> dict:
     from prompted_explore.agents.callbacks import TrainingCallback
     from prompted_explore.envs.rendering import record_episode
@@ -89,29 +132,50 @@ def train(cfg: DictConfig) -> dict:
     mlflow = import_mlflow()
     exp_id = prepare_store(cfg.logger.tracking_uri, cfg.logger.experiment)
     resolved = OmegaConf.to_container(cfg, resolve=True)
+    total = cfg.budget.total_steps
     with mlflow.start_run(experiment_id=exp_id, run_name=cfg.run_name) as run:
         mlflow.log_params(flatten(resolved))
         mlflow.set_tags({"method": cfg.method, "seed": str(cfg.seed), "git_commit": git_commit(cfg.paths.root)})
         (out / "config.yaml").write_text(OmegaConf.to_yaml(resolved))
         mlflow.log_artifact(str(out / "config.yaml"))
-        env = build_env(cfg, training=True)
         eval_env = build_env(cfg, training=False)
         mixer, proposer = build_mixer(cfg, out)
-        model = build_model(cfg, env, mixer)
-        cb = TrainingCallback(eval_env, cfg.budget.eval_every, cfg.budget.eval_episodes, cfg.budget.thresholds,
-                              cfg.seed, cfg.budget.total_steps, cfg.logger.log_every, cfg.logger.progress_bar)
-        model.learn(total_timesteps=cfg.budget.total_steps, callback=cb)
+        env = None
+        sources: dict = {}
+        reached: dict = {}
+        history: list = []
+        if cfg.gate.enabled and cfg.gate.low_level:
+            low_level, low_steps = load_low_level(cfg.gate.low_level), 0
+        else:
+            low_steps = int(total * cfg.gate.low_level_fraction) if cfg.gate.enabled else total
+            env = build_env(cfg, training=True)
+            low_level = build_model(cfg, env, mixer)
+            cb = TrainingCallback(eval_env, cfg.budget.eval_every, cfg.budget.eval_episodes, cfg.budget.thresholds,
+                                  cfg.seed, total, cfg.logger.log_every, cfg.logger.progress_bar, reached=reached)
+            low_level.learn(total_timesteps=low_steps, callback=cb)
+            sources = dict(low_level.action_sources)
+            history += cb.history
+            low_level.save(out / ("low_level.zip" if cfg.gate.enabled else "model.zip"))
+        if cfg.gate.enabled:
+            gate, gate_env, gcb = train_gate(cfg, low_level, mixer, eval_env, total - low_steps, low_steps, reached)
+            history += gcb.history
+            for k, v in gate_env.sources.items():
+                sources[k] = sources.get(k, 0) + v
+            gate.save(out / "model.zip")
+            if (out / "low_level.zip").exists():
+                mlflow.log_artifact(str(out / "low_level.zip"))
+            from prompted_explore.agents.ppo_gate import GatePolicy
+
+            policy = GatePolicy(gate, low_level)
+        else:
+            policy = lambda obs, info: low_level.predict(obs, deterministic=True)[0]  # noqa: E731
         # final evaluation: deterministic, LLM off, unshaped reward, seeded scenes + the shipped scene files
-        scenes = []
-        if cfg.budget.eval_scene_files:
-            scenes = load_scene_dir(Path(cfg.paths.root) / "experiments" / "scenes")
-        policy = lambda obs, info: model.predict(obs, deterministic=True)[0]  # noqa: E731
+        scenes = load_scene_dir(Path(cfg.paths.root) / "experiments" / "scenes") if cfg.budget.eval_scene_files else []
         summary, rows = evaluate_policy(policy, eval_env, cfg.budget.final_eval_episodes, cfg.seed, scenes)
         final = {f"final/{k.split('/', 1)[1]}": v for k, v in metrics_from_summary(summary).items()}
         final.update(metrics_from_summary(summary))
-        sources = dict(model.action_sources)
         final["train/llm_actions"] = float(sources.get("llm", 0))
-        mlflow.log_metrics(final, step=cfg.budget.total_steps)
+        mlflow.log_metrics(final, step=total)
         import csv
 
         with (out / "final_eval.csv").open("w", newline="") as f:
@@ -119,9 +183,8 @@ def train(cfg: DictConfig) -> dict:
             w.writeheader()
             w.writerows(rows)
         mlflow.log_artifact(str(out / "final_eval.csv"))
-        (out / "eval_history.json").write_text(json.dumps(cb.history, indent=1))
+        (out / "eval_history.json").write_text(json.dumps(history, indent=1))
         mlflow.log_artifact(str(out / "eval_history.json"))
-        model.save(out / "model.zip")
         mlflow.log_artifact(str(out / "model.zip"))
         if proposer is not None:
             proposer.close()
@@ -134,10 +197,12 @@ def train(cfg: DictConfig) -> dict:
             record_episode(genv, policy, out / "episode.gif", seed=cfg.seed, options={"occlusion": "high"})
             genv.close()
             mlflow.log_artifact(str(out / "episode.gif"))
-        mlflow.flush_async_logging() if hasattr(mlflow, "flush_async_logging") else None
+        if hasattr(mlflow, "flush_async_logging"):
+            mlflow.flush_async_logging()
         result = {"run_id": run.info.run_id, "success_rate": summary["all"]["success_rate"],
                   "avg_steps": summary["all"]["avg_steps"], "action_sources": sources}
-    env.close()
+    if env is not None:
+        env.close()
     eval_env.close()
     print(json.dumps(result))
     return result

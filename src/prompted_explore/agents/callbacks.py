@@ -16,13 +16,16 @@ from prompted_explore.tracking.mlflow_store import import_mlflow
 
 class TrainingCallback(BaseCallback):
     def __init__(self, eval_env, eval_every: int, eval_episodes: int, thresholds, seed: int, total_steps: int,
-                 log_every: int = 100, progress: bool = True) -> None:
+                 log_every: int = 100, progress: bool = True, make_policy=None, step_offset: int = 0,
+                 reached: dict | None = None) -> None:
         super().__init__()
+        self.make_policy = make_policy  # () -> policy(obs, info); default: the model, deterministic
+        self.step_offset = step_offset  # env steps already spent by an earlier phase (the gate's low level)
         self.eval_env = eval_env
         self.eval_every = eval_every
         self.eval_episodes = eval_episodes
         self.thresholds = sorted(float(t) for t in thresholds)
-        self.reached: dict[float, int] = {}
+        self.reached: dict[float, int] = reached if reached is not None else {}
         self.seed = seed
         self.total_steps = total_steps
         self.log_every = log_every
@@ -39,19 +42,25 @@ class TrainingCallback(BaseCallback):
         if self.progress:
             from tqdm import tqdm
 
-            self._bar = tqdm(total=self.total_steps, initial=self.num_timesteps, unit="step", dynamic_ncols=True)
+            self._bar = tqdm(total=self.total_steps, initial=self.env_steps, unit="step", dynamic_ncols=True)
 
     def _policy(self):
+        if self.make_policy is not None:
+            return self.make_policy()
         model = self.model
         return lambda obs, info: model.predict(obs, deterministic=True)[0]
+
+    @property
+    def env_steps(self) -> int:
+        return self.step_offset + self.num_timesteps
 
     def evaluate(self, episodes: int) -> dict:
         summary, _ = evaluate_policy(self._policy(), self.eval_env, episodes, self.seed)
         metrics = metrics_from_summary(summary)
         for thr in self.thresholds:
             if thr not in self.reached and metrics["eval/success_rate"] >= thr:
-                self.reached[thr] = self.num_timesteps
-                metrics[f"time_to_success/{thr:g}"] = self.num_timesteps
+                self.reached[thr] = self.env_steps
+                metrics[f"time_to_success/{thr:g}"] = self.env_steps
         return metrics
 
     def _on_step(self) -> bool:
@@ -59,11 +68,13 @@ class TrainingCallback(BaseCallback):
         for info, done in zip(self.locals["infos"], self.locals["dones"]):
             if done:
                 self.recent.append(1.0 if info.get("success") else 0.0)
-        n = self.num_timesteps
+        n = self.env_steps
         if n % self.log_every == 0:
             now = time.perf_counter()
             steps, t = self._last_log
-            src = getattr(self.model, "action_sources", {})
+            src = getattr(self.model, "action_sources", None)
+            if src is None:  # the gate: its env wrapper counts where low-level parameters came from
+                src = self.training_env.get_attr("sources")[0] if self.training_env is not None else {}
             metrics = {
                 "train/epsilon": float(getattr(self.model, "last_epsilon", 0.0)),
                 "train/llm_actions": float(src.get("llm", 0)),
@@ -79,7 +90,7 @@ class TrainingCallback(BaseCallback):
                                       succ=f"{metrics.get('train/success_rate', 0):.2f}")
         if self._bar is not None:
             self._bar.update(1)
-        if self.eval_every > 0 and n % self.eval_every == 0:
+        if self.eval_every > 0 and n % self.eval_every == 0 and n > 0:
             metrics = self.evaluate(self.eval_episodes)
             mlflow.log_metrics(metrics, step=n, synchronous=False)
             self.history.append({"step": n, **metrics})

@@ -24,10 +24,14 @@ class BackendError(RuntimeError):
 def import_litellm():
     os.environ.setdefault("LITELLM_LOCAL_MODEL_COST_MAP", "True")
     os.environ.setdefault("LITELLM_TELEMETRY", "False")
+    import logging
+
     import litellm
 
     litellm.telemetry = False
     litellm.suppress_debug_info = True
+    for name in ("LiteLLM", "LiteLLM Router", "LiteLLM Proxy", "litellm"):
+        logging.getLogger(name).setLevel(logging.ERROR)  # one INFO line per call otherwise (Hydra logs INFO)
     return litellm
 
 

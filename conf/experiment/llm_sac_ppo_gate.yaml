@@ -1,0 +1,7 @@
+# @package _global_
+# python -m prompted_explore.train experiment=llm_sac_ppo_gate   (Table I: LLM+SAC + PPO gate)
+defaults:
+  - override /guidance: window
+  - override /shaping: push_first
+  - override /gate: ppo
+method: llm_sac_ppo_gate
