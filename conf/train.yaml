@@ -15,4 +15,12 @@ defaults:
 
 method: llm_sac_shaping
 seed: 0
+resume: false   # true: continue outputs/runs/<run_name> from its last checkpoint, in the same MLflow run
 run_name: ${method}__seed${seed}
+
+hydra:
+  run:
+    dir: outputs/runs/${run_name}   # stable per method and seed, so resume=true finds the checkpoint
+  sweep:
+    dir: outputs/multirun/${now:%Y-%m-%d_%H-%M-%S}
+    subdir: ${run_name}

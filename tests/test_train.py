@@ -136,3 +136,48 @@ def test_gate_reward_is_potential_based():
     env.reset(seed=0, options={"occlusion": "low"})
     _, r, *_ = env.step(0)  # push: the target stays free, Phi = 1 -> 1 * (0.9 * 1 - 1) = -0.1
     assert r == pytest.approx(-0.1, abs=1e-6)
+
+
+def test_resume_after_kill_continues_the_run_without_duplicate_metrics(tmp_path):
+    import os
+    import signal
+    import subprocess
+    import sys
+    import time
+
+    import mlflow
+
+    run_dir, uri = tmp_path / "run", f"sqlite:///{tmp_path}/mlflow.db"
+    args = [sys.executable, "-m", "prompted_explore.train", "experiment=heuristic_sac_shaping", "budget=quick",
+            "budget.total_steps=600", "budget.checkpoint_every=150", "budget.eval_every=150", "budget.eval_episodes=2",
+            "budget.final_eval_episodes=2", "guidance.t_guide=200", "algo.learning_starts=50", "algo.batch_size=32",
+            "logger.log_every=50", "logger.progress_bar=false", "logger.gif=false",
+            f"logger.tracking_uri={uri}", f"hydra.run.dir={run_dir}"]
+    env = {**os.environ, "PYTHONUNBUFFERED": "1"}
+    proc = subprocess.Popen(args, cwd=tmp_path, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    state = run_dir / "checkpoint" / "state.json"
+    for _ in range(600):  # poll (bounded) until the second checkpoint is on disk
+        if state.exists() and json.loads(state.read_text())["num_timesteps"] >= 300:
+            break
+        if proc.poll() is not None:
+            pytest.fail("training ended before it could be killed")
+        time.sleep(0.2)
+    os.kill(proc.pid, signal.SIGKILL)
+    proc.wait()
+    killed_at = json.loads(state.read_text())["num_timesteps"]
+    assert 300 <= killed_at < 600
+    done = subprocess.run([*args, "resume=true"], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr[-3000:]
+    client = mlflow.tracking.MlflowClient(tracking_uri=uri)
+    runs = client.search_runs([client.get_experiment_by_name("prompted-explore").experiment_id])
+    assert len(runs) == 1  # the same MLflow run was continued
+    run = runs[0]
+    assert "final/success_rate" in run.data.metrics
+    for key in ("eval/success_rate", "train/epsilon", "perf/steps_per_s"):
+        steps = [m.step for m in client.get_metric_history(run.info.run_id, key)]
+        assert len(steps) == len(set(steps)), (key, steps)  # nothing logged twice
+        assert max(steps) >= 450
+    assert json.loads(state.read_text())["num_timesteps"] == 600
+
+
+import json  # noqa: E402

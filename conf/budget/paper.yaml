@@ -5,5 +5,6 @@ t_guide: 5000         # the paper's guidance window
 eval_every: 2500
 eval_episodes: 30
 final_eval_episodes: 200
+checkpoint_every: 2500   # model, replay buffer, schedule and RNG state
 eval_scene_files: true
 thresholds: [0.5, 0.7, 0.9]

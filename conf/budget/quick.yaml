@@ -5,5 +5,6 @@ t_guide: 500          # guidance window of this budget (guidance=window)
 eval_every: 500
 eval_episodes: 15
 final_eval_episodes: 30
+checkpoint_every: 500   # model, replay buffer, schedule and RNG state
 eval_scene_files: false
 thresholds: [0.5, 0.7, 0.9]

@@ -62,6 +62,7 @@ class BudgetConf:
     eval_episodes: int = MISSING
     final_eval_episodes: int = MISSING
     eval_scene_files: bool = True
+    checkpoint_every: int = 0  # env steps; 0 disables checkpoints (metrics are then committed at once)
     thresholds: list = field(default_factory=lambda: [0.5, 0.7, 0.9])
 
 
@@ -119,6 +120,7 @@ class TrainConf:
     experiment: Optional[Any] = None
     method: str = MISSING
     seed: int = 0
+    resume: bool = False  # continue the run in paths.output_dir from its checkpoint (same MLflow run)
     run_name: str = MISSING
 
 

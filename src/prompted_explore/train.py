@@ -122,9 +122,12 @@ def train_gate(cfg: DictConfig, low_level, mixer, eval_env, steps: int, offset: 
 
 def train(cfg: DictConfig) -> dict:
     from prompted_explore.agents.callbacks import TrainingCallback
+    from prompted_explore.agents.checkpoint import CheckpointCallback, read_checkpoint, restore
+    from prompted_explore.agents.guided_sac import GuidedSAC
     from prompted_explore.envs.rendering import record_episode
     from prompted_explore.envs.scene import load_scene_dir
     from prompted_explore.evaluation.evaluator import evaluate_policy, metrics_from_summary
+    from prompted_explore.tracking.metric_buffer import BUFFER
     from prompted_explore.tracking.mlflow_store import flatten, import_mlflow, prepare_store
 
     out = Path(cfg.paths.output_dir)
@@ -133,11 +136,20 @@ def train(cfg: DictConfig) -> dict:
     exp_id = prepare_store(cfg.logger.tracking_uri, cfg.logger.experiment)
     resolved = OmegaConf.to_container(cfg, resolve=True)
     total = cfg.budget.total_steps
-    with mlflow.start_run(experiment_id=exp_id, run_name=cfg.run_name) as run:
-        mlflow.log_params(flatten(resolved))
-        mlflow.set_tags({"method": cfg.method, "seed": str(cfg.seed), "git_commit": git_commit(cfg.paths.root)})
-        (out / "config.yaml").write_text(OmegaConf.to_yaml(resolved))
-        mlflow.log_artifact(str(out / "config.yaml"))
+    ckpt_dir = out / "checkpoint"
+    every = cfg.budget.checkpoint_every
+    state = read_checkpoint(ckpt_dir) if cfg.resume else None
+    if cfg.resume and state is None:
+        raise FileNotFoundError(f"resume=true but there is no checkpoint in {ckpt_dir}")
+    BUFFER.drop()
+    BUFFER.autocommit = every <= 0
+    start = {"run_id": state["run_id"]} if state else {"experiment_id": exp_id, "run_name": cfg.run_name}
+    with mlflow.start_run(**start) as run:
+        if state is None:
+            mlflow.log_params(flatten(resolved))
+            mlflow.set_tags({"method": cfg.method, "seed": str(cfg.seed), "git_commit": git_commit(cfg.paths.root)})
+            (out / "config.yaml").write_text(OmegaConf.to_yaml(resolved))
+            mlflow.log_artifact(str(out / "config.yaml"))
         eval_env = build_env(cfg, training=False)
         mixer, proposer = build_mixer(cfg, out)
         env = None
@@ -149,16 +161,23 @@ def train(cfg: DictConfig) -> dict:
         else:
             low_steps = int(total * cfg.gate.low_level_fraction) if cfg.gate.enabled else total
             env = build_env(cfg, training=True)
-            low_level = build_model(cfg, env, mixer)
             cb = TrainingCallback(eval_env, cfg.budget.eval_every, cfg.budget.eval_episodes, cfg.budget.thresholds,
                                   cfg.seed, total, cfg.logger.log_every, cfg.logger.progress_bar, reached=reached)
-            low_level.learn(total_timesteps=low_steps, callback=cb)
+            if state is not None:
+                low_level, _ = restore(ckpt_dir, GuidedSAC, env, mixer, cb)
+                done = int(state["num_timesteps"])
+            else:
+                low_level, done = build_model(cfg, env, mixer), 0
+            callbacks = [cb, CheckpointCallback(ckpt_dir, every, run.info.run_id, cb, mixer)] if every > 0 else [cb]
+            low_level.learn(total_timesteps=low_steps - done, callback=callbacks, reset_num_timesteps=state is None)
+            BUFFER.commit()
             sources = dict(low_level.action_sources)
             history += cb.history
             low_level.save(out / ("low_level.zip" if cfg.gate.enabled else "model.zip"))
         if cfg.gate.enabled:
             gate, gate_env, gcb = train_gate(cfg, low_level, mixer, eval_env, total - low_steps, low_steps, reached)
             history += gcb.history
+            BUFFER.commit()
             for k, v in gate_env.sources.items():
                 sources[k] = sources.get(k, 0) + v
             gate.save(out / "model.zip")
@@ -172,9 +191,10 @@ def train(cfg: DictConfig) -> dict:
         # final evaluation: deterministic, LLM off, unshaped reward, seeded scenes + the shipped scene files
         scenes = load_scene_dir(Path(cfg.paths.root) / "experiments" / "scenes") if cfg.budget.eval_scene_files else []
         summary, rows = evaluate_policy(policy, eval_env, cfg.budget.final_eval_episodes, cfg.seed, scenes)
+        # final/* only: eval/* and train/* at the last step come from the periodic callbacks
         final = {f"final/{k.split('/', 1)[1]}": v for k, v in metrics_from_summary(summary).items()}
-        final.update(metrics_from_summary(summary))
-        final["train/llm_actions"] = float(sources.get("llm", 0))
+        final["final/llm_actions"] = float(sources.get("llm", 0))
+        final["final/episodes"] = float(len(rows))
         mlflow.log_metrics(final, step=total)
         import csv
 

@@ -11,7 +11,7 @@ import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
 
 from prompted_explore.evaluation.evaluator import evaluate_policy, metrics_from_summary
-from prompted_explore.tracking.mlflow_store import import_mlflow
+from prompted_explore.tracking.metric_buffer import BUFFER
 
 
 class TrainingCallback(BaseCallback):
@@ -64,7 +64,6 @@ class TrainingCallback(BaseCallback):
         return metrics
 
     def _on_step(self) -> bool:
-        mlflow = import_mlflow()
         for info, done in zip(self.locals["infos"], self.locals["dones"]):
             if done:
                 self.recent.append(1.0 if info.get("success") else 0.0)
@@ -83,7 +82,7 @@ class TrainingCallback(BaseCallback):
             }
             if self.recent:
                 metrics["train/success_rate"] = float(np.mean(self.recent))
-            mlflow.log_metrics(metrics, step=n, synchronous=False)
+            BUFFER.log(metrics, n)
             self._last_log = (n, now)
             if self._bar is not None:
                 self._bar.set_postfix(sps=f"{metrics['perf/steps_per_s']:.1f}", eps=f"{metrics['train/epsilon']:.2f}",
@@ -92,9 +91,17 @@ class TrainingCallback(BaseCallback):
             self._bar.update(1)
         if self.eval_every > 0 and n % self.eval_every == 0 and n > 0:
             metrics = self.evaluate(self.eval_episodes)
-            mlflow.log_metrics(metrics, step=n, synchronous=False)
+            BUFFER.log(metrics, n)
             self.history.append({"step": n, **metrics})
         return True
+
+    def state(self) -> dict:
+        return {"reached": {str(k): v for k, v in self.reached.items()}, "history": self.history, "recent": list(self.recent)}
+
+    def load_state(self, state: dict) -> None:
+        self.reached.update({float(k): v for k, v in state["reached"].items()})
+        self.history[:] = state["history"]
+        self.recent.extend(state["recent"])
 
     def _on_training_end(self) -> None:
         if self._bar is not None:

@@ -4,12 +4,11 @@ from __future__ import annotations
 
 from stable_baselines3.common.logger import KVWriter
 
-from prompted_explore.tracking.mlflow_store import import_mlflow
+from prompted_explore.tracking.metric_buffer import BUFFER
 
 
 class MLflowOutputFormat(KVWriter):
     def write(self, key_values: dict, key_excluded: dict, step: int = 0) -> None:
-        mlflow = import_mlflow()
         metrics = {}
         for key, value in key_values.items():
             excluded = key_excluded.get(key)
@@ -19,7 +18,7 @@ class MLflowOutputFormat(KVWriter):
                 name = key.replace("train/", "losses/", 1) if key.startswith("train/") and "loss" in key else key
                 metrics[name] = float(value)
         if metrics:
-            mlflow.log_metrics(metrics, step=step, synchronous=False)
+            BUFFER.log(metrics, step)
 
     def close(self) -> None:
         pass

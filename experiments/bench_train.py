@@ -1,0 +1,85 @@
+"""Benchmark the full training loop (env + collection + SAC updates): env steps per second.
+
+    python experiments/bench_train.py [--steps 600] [--repeats 3] [--json]
+
+Three settings, side by side in one process: SAC with guidance off; SAC with the heuristic proposer
+inside the guidance window; SAC with the embedded LLM inside the window (eps = 1 -> 0 over the
+measured steps). Each measurement starts after learning_starts (updates are running) and is the
+median over repeats. One torch thread; no MLflow (its cost is measured separately in the README).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import time
+from pathlib import Path
+
+from hydra import compose, initialize_config_dir
+from omegaconf import open_dict
+
+from prompted_explore.config_schema import register
+
+CONF = Path(__file__).resolve().parents[1] / "conf"
+
+
+def cfg_for(setting: str, steps: int, seed: int):
+    register()
+    over = {"off": ["guidance=off"], "heuristic": ["proposer=heuristic"], "embedded": ["proposer=embedded"]}[setting]
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        cfg = compose("train", overrides=[*over, f"seed={seed}", "algo.learning_starts=200"])
+    with open_dict(cfg):
+        cfg.guidance.t_guide = 0 if setting == "off" else 200 + steps
+        cfg.paths.root = str(CONF.parent)
+        cfg.paths.output_dir = f"/tmp/bench_train/{setting}"
+    return cfg
+
+
+def measure(setting: str, steps: int, seed: int) -> float:
+    from stable_baselines3.common.callbacks import BaseCallback
+
+    from prompted_explore.train import build_env, build_mixer, build_model
+
+    cfg = cfg_for(setting, steps, seed)
+    env = build_env(cfg, training=True)
+    mixer, proposer = build_mixer(cfg, Path(cfg.paths.output_dir))
+    model = build_model(cfg, env, mixer)
+    if proposer is not None and setting == "embedded":
+        proposer.propose(env.get_wrapper_attr("scene_abstraction")())  # load the model outside the timing
+    marks = {}
+
+    class Clock(BaseCallback):
+        def _on_step(self) -> bool:
+            if self.num_timesteps == cfg.algo.learning_starts:
+                marks["t0"] = time.perf_counter()
+            return True
+
+    model.learn(total_timesteps=cfg.algo.learning_starts + steps, callback=Clock())
+    rate = steps / (time.perf_counter() - marks["t0"])
+    env.close()
+    if proposer is not None:
+        proposer.close()
+    return rate
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser()
+    ap.add_argument("--steps", type=int, default=600)
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--settings", nargs="+", default=["off", "heuristic", "embedded"])
+    ap.add_argument("--json", action="store_true")
+    args = ap.parse_args()
+    result = {}
+    print(f"| setting | env steps/s (median of {args.repeats}) | runs |")
+    print("|---|---|---|")
+    for setting in args.settings:
+        rates = [measure(setting, args.steps, seed) for seed in range(args.repeats)]
+        result[setting] = {"steps_per_s": statistics.median(rates), "runs": rates}
+        print(f"| SAC, {setting} | {statistics.median(rates):.1f} | {', '.join(f'{r:.1f}' for r in rates)} |")
+    if args.json:
+        print(json.dumps(result))
+
+
+if __name__ == "__main__":
+    main()
