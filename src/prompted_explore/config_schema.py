@@ -14,19 +14,22 @@ from omegaconf import MISSING
 
 @dataclass
 class ShapingConf:
+    """Types only: the values live in conf/shaping/push_first.yaml (defaults of shaping.PushFirstConfig
+    are for library use); absent with shaping=none."""
+
     name: str = MISSING  # none | push_first
     enabled: bool = False
-    lambda_0: float = 0.2
-    tau_cut: float = 3.0
-    n_push: int = 2
-    kappa_0: float = 0.02
-    kappa_tax: float = 0.1
-    b_grasp: int = 2
-    w_time: float = 1.0
-    lambda_time: float = 0.01
-    eta: float = 1.0
-    t_max: int = 10
-    w_ws: float = 0.1
+    lambda_0: float = MISSING
+    tau_cut: float = MISSING
+    n_push: int = MISSING
+    kappa_0: float = MISSING
+    kappa_tax: float = MISSING
+    b_grasp: int = MISSING
+    w_time: float = MISSING
+    lambda_time: float = MISSING
+    eta: float = MISSING
+    t_max: int = MISSING
+    w_ws: float = MISSING
 
 
 @dataclass

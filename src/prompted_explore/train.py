@@ -33,7 +33,8 @@ def build_env(cfg: DictConfig, training: bool):
     if not training:
         return env
     if cfg.shaping.enabled:
-        params = {k: v for k, v in OmegaConf.to_container(cfg.shaping, resolve=True).items() if k not in ("name", "enabled")}
+        params = {k: v for k, v in OmegaConf.to_container(cfg.shaping, resolve=True, throw_on_missing=True).items()
+                  if k not in ("name", "enabled")}
         env = PushFirstShaping(env, PushFirstConfig(**params))
     return Monitor(env)
 
