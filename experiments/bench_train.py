@@ -46,6 +46,7 @@ def measure(setting: str, steps: int, seed: int) -> float:
     mixer, proposer = build_mixer(cfg, Path(cfg.paths.output_dir))
     model = build_model(cfg, env, mixer)
     if proposer is not None and setting == "embedded":
+        env.reset(seed=seed)
         proposer.propose(env.get_wrapper_attr("scene_abstraction")())  # load the model outside the timing
     marks = {}
 

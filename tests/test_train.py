@@ -67,9 +67,9 @@ def _metrics(tmp_path, run_id):
     return client.get_run(run_id).data, client
 
 
-@pytest.mark.parametrize("experiment", ["heuristic_sac_shaping", "sac_sparse"])
+@pytest.mark.parametrize("experiment", ["heuristic_sac_shaping", "sac_sparse", "llm_sac_shaping", "random_sac_shaping"])
 def test_smoke_run_writes_the_named_metrics(tmp_path, experiment):
-    extra = ["guidance.t_guide=150"] if experiment != "sac_sparse" else []
+    extra = {"sac_sparse": [], "llm_sac_shaping": ["guidance.t_guide=40"]}.get(experiment, ["guidance.t_guide=150"])
     cfg, res = _smoke(tmp_path, [f"experiment={experiment}", *extra])
     data, client = _metrics(tmp_path, res["run_id"])
     for name in ("eval/success_rate", "eval/success_rate/low", "train/epsilon", "train/llm_actions", "perf/steps_per_s",
@@ -79,9 +79,9 @@ def test_smoke_run_writes_the_named_metrics(tmp_path, experiment):
     assert data.params["method"] == experiment
     arts = {a.path for a in client.list_artifacts(res["run_id"])}
     assert {"config.yaml", "final_eval.csv", "model.zip"} <= arts
-    if experiment == "heuristic_sac_shaping":
-        assert res["action_sources"]["llm"] > 0
-        assert "proposals.jsonl" in arts
+    if experiment != "sac_sparse":
+        assert res["action_sources"]["llm"] > 0  # proposals were executed inside the window
+        assert "proposals.jsonl" in arts and "train/llm_fallbacks" in data.metrics
     else:
         assert res["action_sources"].get("llm", 0) == 0
 

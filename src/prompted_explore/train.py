@@ -151,6 +151,9 @@ def train(cfg: DictConfig) -> dict:
             mlflow.set_tags({"method": cfg.method, "seed": str(cfg.seed), "git_commit": git_commit(cfg.paths.root)})
             (out / "config.yaml").write_text(OmegaConf.to_yaml(resolved))
             mlflow.log_artifact(str(out / "config.yaml"))
+            overrides = out / ".hydra" / "overrides.yaml"  # the command line that made this run
+            if overrides.exists():
+                mlflow.log_artifact(str(overrides))
         eval_env = build_env(cfg, training=False)
         mixer, proposer = build_mixer(cfg, out)
         env = None

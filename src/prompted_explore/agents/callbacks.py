@@ -80,6 +80,9 @@ class TrainingCallback(BaseCallback):
                 "train/policy_actions": float(src.get("policy", 0)),
                 "perf/steps_per_s": (n - steps) / max(now - t, 1e-9),
             }
+            mixer = getattr(self.model, "mixer", None)
+            if mixer is not None:  # proposals asked for but not executable (outage, bad JSON, invalid)
+                metrics["train/llm_fallbacks"] = float(mixer.counts.get("fallback", 0))
             if self.recent:
                 metrics["train/success_rate"] = float(np.mean(self.recent))
             BUFFER.log(metrics, n)

@@ -274,6 +274,8 @@ class PushGraspEnv(gym.Env):
 
     def scene_abstraction(self) -> dict:
         """xi(s): the structured scene description the LLM prompt is built from."""
+        if self.scene is None:
+            raise RuntimeError("call reset() before asking for the scene abstraction")
         tool, yaw = self.robot.tool_pose()
         return scene_abstraction(
             self._live_blocks(), self.target_index, tool, yaw, self.robot.gripper_opening(),

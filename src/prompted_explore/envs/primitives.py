@@ -25,14 +25,14 @@ PUSHER_HALF = (0.045, 0.018)  # closed fingers' footprint (half extents along / 
 class MotionConfig:
     """Speeds (m/s), heights (m) and step budgets of the primitives."""
 
-    descend_speed: float = 0.35
-    lift_speed: float = 0.6
+    descend_speed: float = 0.5
+    lift_speed: float = 0.8
     push_speed: float = 0.35
     guard_force: float = 8.0  # N: a descent stops when the gripper presses harder than this
     approach_clearance: float = 0.008  # fingertips start this far above the highest block below them
     push_height: float = 0.025  # tool point height during a push (fingertips ~1 cm above the table)
     lift_height: float = 0.10  # a grasp lifts the tool by this much
-    close_steps: int = 30
+    close_steps: int = 24
     release_steps: int = 12
     settle_max_steps: int = 60
     settle_speed: float = 0.02  # m/s: below it the scene counts as settled
