@@ -12,6 +12,7 @@ defaults:
   - paths: default
   - _self_
   - optional experiment: null
+  - optional sweep: null
 
 method: llm_sac_shaping
 seed: 0
@@ -19,6 +20,9 @@ resume: false   # true: continue outputs/runs/<run_name> from its last checkpoin
 run_name: ${method}__seed${seed}
 
 hydra:
+  callbacks:
+    mlflow_sweep:   # a sweep = one parent MLflow run; every job is its child
+      _target_: prompted_explore.tracking.sweep.MLflowSweepCallback
   run:
     dir: outputs/runs/${run_name}   # stable per method and seed, so resume=true finds the checkpoint
   sweep:

@@ -38,7 +38,8 @@ def test_every_experiment_composes(experiment):
 @pytest.mark.parametrize(
     "override",
     ["shaping=none", "guidance=off", "proposer=heuristic", "proposer=random", "proposer=gpt4o_mini",
-     "proposer=openai_compatible", "proposer=embedded_json_schema", "budget=paper"],
+     "proposer=openai_compatible", "proposer=embedded_json_schema", "budget=paper", "gate=ppo",
+     "sweep=t_guide_seeds", "sweep=method_seeds"],
 )
 def test_every_group_option_composes(override):
     assert _compose([override]) is not None
@@ -181,3 +182,49 @@ def test_resume_after_kill_continues_the_run_without_duplicate_metrics(tmp_path)
 
 
 import json  # noqa: E402
+
+
+def test_joblib_multirun_lands_children_under_one_parent(tmp_path):
+    import subprocess
+    import sys
+
+    import mlflow
+
+    uri = f"sqlite:///{tmp_path}/mlflow.db"
+    args = [sys.executable, "-m", "prompted_explore.train", "-m", "experiment=sac_sparse", "seed=0,1",
+            "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={tmp_path}/sweep",
+            "budget=quick", "budget.total_steps=120", "budget.eval_every=0", "budget.final_eval_episodes=2",
+            "budget.checkpoint_every=0", "algo.learning_starts=50", "algo.batch_size=16", "logger.progress_bar=false",
+            "logger.gif=false", f"logger.tracking_uri={uri}"]
+    done = subprocess.run(args, cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr[-3000:]
+    client = mlflow.tracking.MlflowClient(tracking_uri=uri)
+    runs = client.search_runs([client.get_experiment_by_name("prompted-explore").experiment_id])
+    parents = [r for r in runs if r.data.tags.get("sweep") == "true"]
+    children = [r for r in runs if r.data.tags.get("mlflow.parentRunId")]
+    assert len(parents) == 1 and len(children) == 2
+    assert {c.data.tags["mlflow.parentRunId"] for c in children} == {parents[0].info.run_id}
+    assert {c.data.tags["seed"] for c in children} == {"0", "1"}
+    assert all("final/success_rate" in c.data.metrics for c in children)
+
+
+def test_a_failing_sweep_job_is_recorded_and_the_others_finish(tmp_path):
+    import subprocess
+    import sys
+
+    import mlflow
+
+    uri = f"sqlite:///{tmp_path}/mlflow.db"
+    # max_primitives=0 makes the shaping config invalid: that job fails, the other must still run
+    args = [sys.executable, "-m", "prompted_explore.train", "-m", "experiment=sac_shaping", "env.task.max_primitives=5,0",
+            "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={tmp_path}/sweep",
+            "budget=quick", "budget.total_steps=100", "budget.eval_every=0", "budget.final_eval_episodes=2",
+            "budget.checkpoint_every=0", "algo.learning_starts=50", "algo.batch_size=16", "logger.progress_bar=false",
+            "logger.gif=false", f"logger.tracking_uri={uri}"]
+    done = subprocess.run(args, cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr[-3000:]
+    client = mlflow.tracking.MlflowClient(tracking_uri=uri)
+    runs = client.search_runs([client.get_experiment_by_name("prompted-explore").experiment_id])
+    children = {r.data.params.get("env.task.max_primitives"): r for r in runs if r.data.tags.get("mlflow.parentRunId")}
+    assert children["5"].info.status == "FINISHED" and "final/success_rate" in children["5"].data.metrics
+    assert children["0"].info.status == "FAILED"

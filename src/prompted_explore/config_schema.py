@@ -121,6 +121,7 @@ class TrainConf:
     logger: LoggerConf = field(default_factory=LoggerConf)
     paths: PathsConf = field(default_factory=PathsConf)
     experiment: Optional[Any] = None
+    sweep: Optional[Any] = None
     method: str = MISSING
     seed: int = 0
     resume: bool = False  # continue the run in paths.output_dir from its checkpoint (same MLflow run)

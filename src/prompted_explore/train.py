@@ -71,6 +71,17 @@ def build_model(cfg: DictConfig, env, mixer):
     return model
 
 
+VOLATILE = ("paths", "logger", "resume", "hydra", "run_name")
+
+
+def config_hash(cfg: DictConfig) -> str:
+    """Identity of a run: the resolved config without paths, logging and resume flags."""
+    import hashlib
+
+    data = {k: v for k, v in OmegaConf.to_container(cfg, resolve=True).items() if k not in VOLATILE}
+    return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
 def git_commit(root: str) -> str:
     try:
         return subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True, check=True).stdout.strip()
@@ -144,11 +155,19 @@ def train(cfg: DictConfig) -> dict:
         raise FileNotFoundError(f"resume=true but there is no checkpoint in {ckpt_dir}")
     BUFFER.drop()
     BUFFER.autocommit = every <= 0
+    import os
+
+    from prompted_explore.tracking.sweep import PARENT_ENV
+
     start = {"run_id": state["run_id"]} if state else {"experiment_id": exp_id, "run_name": cfg.run_name}
+    tags = {"method": cfg.method, "seed": str(cfg.seed), "git_commit": git_commit(cfg.paths.root),
+            "config_hash": config_hash(cfg)}
+    if os.environ.get(PARENT_ENV) and state is None:
+        tags["mlflow.parentRunId"] = os.environ[PARENT_ENV]  # a job of a sweep: child of its parent run
     with mlflow.start_run(**start) as run:
         if state is None:
             mlflow.log_params(flatten(resolved))
-            mlflow.set_tags({"method": cfg.method, "seed": str(cfg.seed), "git_commit": git_commit(cfg.paths.root)})
+            mlflow.set_tags(tags)
             (out / "config.yaml").write_text(OmegaConf.to_yaml(resolved))
             mlflow.log_artifact(str(out / "config.yaml"))
             overrides = out / ".hydra" / "overrides.yaml"  # the command line that made this run
@@ -234,8 +253,22 @@ def train(cfg: DictConfig) -> dict:
 
 @hydra.main(version_base="1.3", config_path="../../conf", config_name="train")
 def main(cfg: DictConfig) -> float:
+    from hydra.core.hydra_config import HydraConfig
+    from hydra.types import RunMode
+
     np.seterr(all="ignore")
-    return float(train(cfg)["success_rate"])
+    try:
+        return float(train(cfg)["success_rate"])
+    except Exception:
+        # In a sweep a failing job is recorded (its MLflow run ends FAILED, the traceback is logged)
+        # and the other jobs go on; a single run fails loudly.
+        if HydraConfig.get().mode != RunMode.MULTIRUN:
+            raise
+        import logging
+        import traceback
+
+        logging.getLogger(__name__).error("job %s failed:\n%s", cfg.run_name, traceback.format_exc())
+        return float("nan")
 
 
 if __name__ == "__main__":

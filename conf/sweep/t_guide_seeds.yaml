@@ -1,0 +1,8 @@
+# @package _global_
+# python -m prompted_explore.train -m experiment=llm_sac_shaping sweep=t_guide_seeds hydra/launcher=joblib hydra.launcher.n_jobs=2
+# The guidance-window study: 5 windows x 5 seeds (t_guide 0 = no guidance), one parent MLflow run.
+hydra:
+  sweeper:
+    params:
+      guidance.t_guide: 0,1000,2500,5000,10000
+      seed: 0,1,2,3,4

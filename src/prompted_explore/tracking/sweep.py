@@ -1,0 +1,47 @@
+"""Hydra callback for multiruns: one parent MLflow run per sweep, every job a child of it.
+
+The store and the experiment are created here, in the launching process, before any worker starts
+(SQLite breaks on concurrent first use); the parent run id reaches the jobs through the environment
+(joblib/loky workers, submitit and Ray jobs inherit it).
+"""
+
+from __future__ import annotations
+
+import os
+from typing import Any
+
+from hydra.experimental.callback import Callback
+from omegaconf import DictConfig
+
+PARENT_ENV = "PROMPTED_EXPLORE_PARENT_RUN_ID"
+
+
+class MLflowSweepCallback(Callback):
+    def __init__(self) -> None:
+        self.parent_id: str | None = None
+
+    def on_multirun_start(self, config: DictConfig, **kwargs: Any) -> None:
+        from omegaconf import OmegaConf
+
+        from prompted_explore.tracking.mlflow_store import import_mlflow, prepare_store
+
+        mlflow = import_mlflow()
+        uri = OmegaConf.select(config, "logger.tracking_uri")
+        exp_id = prepare_store(uri, config.logger.experiment)
+        client = mlflow.tracking.MlflowClient(tracking_uri=uri)
+        sweep = OmegaConf.select(config, "hydra.sweeper.params") or {}
+        run = client.create_run(exp_id, run_name=f"sweep__{config.method}", tags={
+            "sweep": "true", "sweep_params": str(dict(sweep))})
+        self.parent_id = run.info.run_id
+        os.environ[PARENT_ENV] = self.parent_id
+
+    def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
+        if self.parent_id is None:
+            return
+        from omegaconf import OmegaConf
+
+        from prompted_explore.tracking.mlflow_store import import_mlflow
+
+        client = import_mlflow().tracking.MlflowClient(tracking_uri=OmegaConf.select(config, "logger.tracking_uri"))
+        client.set_terminated(self.parent_id)
+        os.environ.pop(PARENT_ENV, None)
