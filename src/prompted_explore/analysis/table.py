@@ -1,0 +1,125 @@
+"""Table I from the MLflow store: final success rate and average primitives per successful episode,
+mean and 95 % confidence interval over seeds (Student t), the number of seeds, the paper's figures
+beside ours, and a per-occlusion-level breakdown. Written as Markdown, CSV and LaTeX.
+
+    python -m prompted_explore.analysis.table --tracking-uri sqlite:///outputs/mlflow.db --out experiments/results
+"""
+
+from __future__ import annotations
+
+import argparse
+import math
+from importlib.resources import files
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import yaml
+
+# Table I rows: our method name -> the paper's label
+TABLE_I = {
+    "llm_sac_shaping": "LLM+SAC + reward shaping",
+    "llm_sac_ppo_gate": "LLM+SAC + PPO gate",
+    "sac_shaping": "SAC + reward shaping (no LLM)",
+}
+LEVELS = ("low", "medium", "high")
+
+
+def paper_reference() -> dict:
+    """The paper's reported numbers (a copy of shared/paper/reference.yaml shipped as package data)."""
+    return yaml.safe_load(files("prompted_explore.analysis").joinpath("paper_reference.yaml").read_text())
+
+
+def mean_ci(values, confidence: float = 0.95) -> tuple[float, float, int]:
+    """Mean, half-width of the two-sided Student-t interval, and n (NaNs dropped; n < 2: no interval)."""
+    from scipy import stats
+
+    x = np.asarray([v for v in values if v is not None and not (isinstance(v, float) and math.isnan(v))], dtype=float)
+    n = len(x)
+    if n == 0:
+        return float("nan"), float("nan"), 0
+    if n == 1:
+        return float(x[0]), float("nan"), 1
+    half = stats.t.ppf(0.5 + confidence / 2, n - 1) * x.std(ddof=1) / math.sqrt(n)
+    return float(x.mean()), float(half), n
+
+
+def load_runs(tracking_uri: str, experiment: str = "prompted-explore") -> pd.DataFrame:
+    """Finished training runs (sweep parents excluded), one row per run."""
+    import mlflow
+
+    mlflow.set_tracking_uri(tracking_uri)
+    df = mlflow.search_runs(experiment_names=[experiment], filter_string="attributes.status = 'FINISHED'")
+    if df.empty:
+        return df
+    if "tags.sweep" in df:
+        df = df[df["tags.sweep"] != "true"]
+    return df[df.get("tags.method").notna()] if "tags.method" in df else df.iloc[0:0]
+
+
+def table_one(runs: pd.DataFrame, methods: dict = TABLE_I) -> pd.DataFrame:
+    ref = {r["method"]: r for r in paper_reference()["table_1"]}
+    rows = []
+    for method, label in methods.items():
+        sub = runs[runs["tags.method"] == method] if not runs.empty else runs
+        s_mean, s_ci, n = mean_ci((sub["metrics.final/success_rate"] * 100).tolist() if n_col(sub, "metrics.final/success_rate") else [])
+        a_mean, a_ci, _ = mean_ci(sub["metrics.final/avg_steps"].tolist() if n_col(sub, "metrics.final/avg_steps") else [])
+        row = {"method": label, "key": method, "seeds": n, "success_pct": s_mean, "success_ci95": s_ci,
+               "avg_steps": a_mean, "avg_steps_ci95": a_ci,
+               "paper_success_pct": ref.get(label, {}).get("success_rate_pct", float("nan")),
+               "paper_avg_steps": ref.get(label, {}).get("avg_steps", float("nan"))}
+        for level in LEVELS:
+            col = f"metrics.final/success_rate/{level}"
+            m, c, _ = mean_ci((sub[col] * 100).tolist() if n_col(sub, col) else [])
+            row[f"success_pct/{level}"] = m
+            row[f"success_ci95/{level}"] = c
+        rows.append(row)
+    return pd.DataFrame(rows)
+
+
+def n_col(df: pd.DataFrame, col: str) -> bool:
+    return col in df.columns and len(df) > 0
+
+
+def _pm(m: float, c: float, digits: int = 1) -> str:
+    if math.isnan(m):
+        return "–"
+    return f"{m:.{digits}f}" if math.isnan(c) else f"{m:.{digits}f} ± {c:.{digits}f}"
+
+
+def to_markdown(t: pd.DataFrame) -> str:
+    lines = ["| method | seeds | success % (ours, mean ± 95 % CI) | success % (paper) | avg steps (ours) | avg steps (paper) "
+             "| low | medium | high |", "|---|---|---|---|---|---|---|---|---|"]
+    for _, r in t.iterrows():
+        lines.append(
+            f"| {r['method']} | {r['seeds']} | {_pm(r['success_pct'], r['success_ci95'])} | {r['paper_success_pct']:.1f} "
+            f"| {_pm(r['avg_steps'], r['avg_steps_ci95'], 2)} | {r['paper_avg_steps']:.2f} "
+            + " | ".join(_pm(r[f"success_pct/{lv}"], r[f"success_ci95/{lv}"]) for lv in LEVELS) + " |"
+        )
+    return "\n".join(lines)
+
+
+def write_table(t: pd.DataFrame, out: Path) -> dict[str, Path]:
+    out.mkdir(parents=True, exist_ok=True)
+    paths = {"md": out / "table1.md", "csv": out / "table1.csv", "tex": out / "table1.tex"}
+    paths["md"].write_text(to_markdown(t) + "\n")
+    t.to_csv(paths["csv"], index=False)
+    cols = ["method", "seeds", "success_pct", "success_ci95", "paper_success_pct", "avg_steps", "avg_steps_ci95", "paper_avg_steps"]
+    paths["tex"].write_text(t[cols].to_latex(index=False, float_format="%.2f", na_rep="--"))
+    return paths
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--tracking-uri", default="sqlite:///outputs/mlflow.db")
+    ap.add_argument("--experiment", default="prompted-explore")
+    ap.add_argument("--out", type=Path, default=Path("outputs/results"))
+    args = ap.parse_args(argv)
+    t = table_one(load_runs(args.tracking_uri, args.experiment))
+    write_table(t, args.out)
+    print(to_markdown(t))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
