@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 
 .DEFAULT_GOAL := help
 ARGS ?=
-.PHONY: help install train demo test test-all lint bench eval-scenes scenes clean
+.PHONY: help install train sweep table mlflow-ui demo test test-all lint bench eval-scenes scenes clean
 
 help: ## show this help
 	@grep -hE '^[a-zA-Z_-]+:.*?## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*?## "}; {printf "  \033[36m%-12s\033[0m %s\n", $$1, $$2}'
@@ -28,6 +28,15 @@ install: $(STAMP) ## create .venv and install the package with its dev extra
 
 train: $(STAMP) ## main job: LLM+SAC+push-first shaping, embedded LLM, quick budget (ARGS="budget=paper seed=1" ...)
 	$(PY) -m prompted_explore.train $(ARGS)
+
+sweep: $(STAMP) ## Table I methods x 5 seeds, 2 local jobs (ARGS="budget=paper" ...), one parent MLflow run
+	$(PY) -m prompted_explore.train -m sweep=method_seeds hydra/launcher=joblib hydra.launcher.n_jobs=2 $(ARGS)
+
+table: $(STAMP) ## Table I (mean, 95 % CI, seeds, paper figures) from the MLflow store into outputs/results
+	$(PY) -m prompted_explore.analysis.table --tracking-uri sqlite:///$(CURDIR)/outputs/mlflow.db --out outputs/results
+
+mlflow-ui: $(STAMP) ## serve the project's MLflow store on 127.0.0.1:5000 only
+	$(VENV)/bin/mlflow ui --backend-store-uri sqlite:///$(CURDIR)/outputs/mlflow.db --host 127.0.0.1 --port 5000
 
 demo: $(STAMP) ## render one heuristic episode (high occlusion) to outputs/demo/episode.gif
 	$(PY) -m prompted_explore.demo --occlusion high --seed 0
