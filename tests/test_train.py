@@ -1,6 +1,7 @@
 """The Hydra training app: every group and experiment composes; smoke runs write the named metrics
 to a temporary MLflow store; the same seed gives the same evaluation."""
 
+import json
 from pathlib import Path
 
 import pytest
@@ -181,17 +182,17 @@ def test_resume_after_kill_continues_the_run_without_duplicate_metrics(tmp_path)
     assert json.loads(state.read_text())["num_timesteps"] == 600
 
 
-import json  # noqa: E402
 
 
-def test_joblib_multirun_lands_children_under_one_parent(tmp_path):
+def _sweep(tmp_path, overrides):
+    """A real Hydra multirun on the joblib launcher (2 jobs), into a temporary store; returns its runs."""
     import subprocess
     import sys
 
     import mlflow
 
     uri = f"sqlite:///{tmp_path}/mlflow.db"
-    args = [sys.executable, "-m", "prompted_explore.train", "-m", "experiment=sac_sparse", "seed=0,1",
+    args = [sys.executable, "-m", "prompted_explore.train", "-m", *overrides,
             "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={tmp_path}/sweep",
             "budget=quick", "budget.total_steps=120", "budget.eval_every=0", "budget.final_eval_episodes=2",
             "budget.checkpoint_every=0", "algo.learning_starts=50", "algo.batch_size=16", "logger.progress_bar=false",
@@ -199,7 +200,11 @@ def test_joblib_multirun_lands_children_under_one_parent(tmp_path):
     done = subprocess.run(args, cwd=tmp_path, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr[-3000:]
     client = mlflow.tracking.MlflowClient(tracking_uri=uri)
-    runs = client.search_runs([client.get_experiment_by_name("prompted-explore").experiment_id])
+    return client.search_runs([client.get_experiment_by_name("prompted-explore").experiment_id])
+
+
+def test_joblib_multirun_lands_children_under_one_parent(tmp_path):
+    runs = _sweep(tmp_path, ["experiment=sac_sparse", "seed=0,1"])
     parents = [r for r in runs if r.data.tags.get("sweep") == "true"]
     children = [r for r in runs if r.data.tags.get("mlflow.parentRunId")]
     assert len(parents) == 1 and len(children) == 2
@@ -209,22 +214,8 @@ def test_joblib_multirun_lands_children_under_one_parent(tmp_path):
 
 
 def test_a_failing_sweep_job_is_recorded_and_the_others_finish(tmp_path):
-    import subprocess
-    import sys
-
-    import mlflow
-
-    uri = f"sqlite:///{tmp_path}/mlflow.db"
     # max_primitives=0 makes the shaping config invalid: that job fails, the other must still run
-    args = [sys.executable, "-m", "prompted_explore.train", "-m", "experiment=sac_shaping", "env.task.max_primitives=5,0",
-            "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={tmp_path}/sweep",
-            "budget=quick", "budget.total_steps=100", "budget.eval_every=0", "budget.final_eval_episodes=2",
-            "budget.checkpoint_every=0", "algo.learning_starts=50", "algo.batch_size=16", "logger.progress_bar=false",
-            "logger.gif=false", f"logger.tracking_uri={uri}"]
-    done = subprocess.run(args, cwd=tmp_path, capture_output=True, text=True, timeout=600)
-    assert done.returncode == 0, done.stderr[-3000:]
-    client = mlflow.tracking.MlflowClient(tracking_uri=uri)
-    runs = client.search_runs([client.get_experiment_by_name("prompted-explore").experiment_id])
+    runs = _sweep(tmp_path, ["experiment=sac_shaping", "env.task.max_primitives=5,0"])
     children = {r.data.params.get("env.task.max_primitives"): r for r in runs if r.data.tags.get("mlflow.parentRunId")}
     assert children["5"].info.status == "FINISHED" and "final/success_rate" in children["5"].data.metrics
     assert children["0"].info.status == "FAILED"
