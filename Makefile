@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 
 .DEFAULT_GOAL := help
 ARGS ?=
-.PHONY: help install train sweep table mlflow-ui demo test test-all lint bench eval-scenes scenes clean
+.PHONY: help install train sweep reproduce-table table mlflow-ui demo test test-all lint bench eval-scenes scenes clean
 
 help: ## show this help
 	@grep -hE '^[a-zA-Z_-]+:.*?## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*?## "}; {printf "  \033[36m%-12s\033[0m %s\n", $$1, $$2}'
@@ -31,6 +31,10 @@ train: $(STAMP) ## main job: LLM+SAC+push-first shaping, embedded LLM, quick bud
 
 sweep: $(STAMP) ## Table I methods x 5 seeds, 2 local jobs (ARGS="budget=paper" ...), one parent MLflow run
 	$(PY) -m prompted_explore.train -m sweep=method_seeds hydra/launcher=joblib hydra.launcher.n_jobs=2 $(ARGS)
+
+PROFILE ?= paper
+reproduce-table: $(STAMP) ## run the missing Table I runs (PROFILE=paper|quick), then write experiments/results/$(PROFILE)
+	$(PY) -m prompted_explore.analysis.reproduce --profile $(PROFILE)
 
 table: $(STAMP) ## Table I (mean, 95 % CI, seeds, paper figures) from the MLflow store into outputs/results
 	$(PY) -m prompted_explore.analysis.table --tracking-uri sqlite:///$(CURDIR)/outputs/mlflow.db --out outputs/results

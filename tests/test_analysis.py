@@ -67,3 +67,23 @@ def test_paper_reference_matches_shared_copy():
     import yaml
 
     assert paper_reference() == yaml.safe_load(shared.read_text())
+
+
+def test_reproduce_runs_only_what_is_missing(tmp_path, monkeypatch):
+    from prompted_explore.analysis import reproduce
+
+    monkeypatch.setitem(reproduce.PROFILES, "tiny", {"budget": "quick", "seeds": [0], "methods": ["sac_shaping"], "extra": []})
+    uri = f"sqlite:///{tmp_path}/mlflow.db"
+    tiny = ["budget.total_steps=100", "budget.eval_every=0", "budget.final_eval_episodes=2", "budget.checkpoint_every=0",
+            "algo.learning_starts=50", "algo.batch_size=16", "logger.gif=false", f"hydra.sweep.dir={tmp_path}/sweep"]
+    launched = []
+    real_launch = reproduce.launch
+    monkeypatch.setattr(reproduce, "launch", lambda missing, *a: (launched.append(list(missing)), real_launch(missing, *a)))
+    out = tmp_path / "results"
+    assert reproduce.main(["--profile", "tiny", "--tracking-uri", uri, "--out", str(out), "--n-jobs", "1", *tiny]) == 0
+    assert launched == [[("sac_shaping", 0)]]
+    assert (out / "table1.md").exists() and (out / "runs.csv").exists() and (out / "meta.json").exists()
+    # a second invocation finds the run by its config hash and launches nothing
+    assert reproduce.main(["--profile", "tiny", "--tracking-uri", uri, "--out", str(out), "--n-jobs", "1", *tiny]) == 0
+    assert launched == [[("sac_shaping", 0)]]
+    assert "| SAC + reward shaping (no LLM) | 1 |" in (out / "table1.md").read_text()

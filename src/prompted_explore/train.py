@@ -78,7 +78,11 @@ def config_hash(cfg: DictConfig) -> str:
     """Identity of a run: the resolved config without paths, logging and resume flags."""
     import hashlib
 
-    data = {k: v for k, v in OmegaConf.to_container(cfg, resolve=True).items() if k not in VOLATILE}
+    # drop the volatile keys before resolving: the same hash comes out inside a Hydra run and from a
+    # plain compose (reproduce-table), where ${hydra:...} paths do not resolve
+    kept = OmegaConf.create({k: cfg[k] for k in cfg if k not in VOLATILE})
+    kept = OmegaConf.merge(kept, {})  # a detached copy: interpolations resolve within it
+    data = OmegaConf.to_container(kept, resolve=True)
     return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:16]
 
 
