@@ -57,6 +57,7 @@ def test_table_from_store(store, tmp_path):
     paths = write_table(t.reset_index(), tmp_path / "out")
     md = Path(paths["md"]).read_text()
     assert "90.0 ± 24.8" in md and "89.5" in md and "| 0 |" in md
+    assert all(line.count("|") == 10 for line in md.splitlines())  # every row has all nine columns
     assert "\\begin{tabular}" in Path(paths["tex"]).read_text()
 
 

@@ -93,7 +93,7 @@ def to_markdown(t: pd.DataFrame) -> str:
     for _, r in t.iterrows():
         lines.append(
             f"| {r['method']} | {r['seeds']} | {_pm(r['success_pct'], r['success_ci95'])} | {r['paper_success_pct']:.1f} "
-            f"| {_pm(r['avg_steps'], r['avg_steps_ci95'], 2)} | {r['paper_avg_steps']:.2f} "
+            f"| {_pm(r['avg_steps'], r['avg_steps_ci95'], 2)} | {r['paper_avg_steps']:.2f} | "
             + " | ".join(_pm(r[f"success_pct/{lv}"], r[f"success_ci95/{lv}"]) for lv in LEVELS) + " |"
         )
     return "\n".join(lines)
