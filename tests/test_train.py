@@ -39,7 +39,7 @@ def test_every_experiment_composes(experiment):
 @pytest.mark.parametrize(
     "override",
     ["shaping=none", "guidance=off", "proposer=heuristic", "proposer=random", "proposer=gpt4o_mini",
-     "proposer=openai_compatible", "proposer=embedded_json_schema", "budget=paper", "gate=ppo",
+     "proposer=openai_compatible", "proposer=embedded_json_schema", "budget=paper", "gate=ppo", "algo=ppo_gate",
      "sweep=t_guide_seeds", "sweep=method_seeds"],
 )
 def test_every_group_option_composes(override):
@@ -100,14 +100,14 @@ def test_same_seed_same_eval(tmp_path):
 
 def test_gate_smoke_run_and_dual_update(tmp_path):
     cfg, res = _smoke(tmp_path, ["experiment=llm_sac_ppo_gate", "proposer=heuristic", "guidance.t_guide=150",
-                                 "gate.ppo.n_steps=64", "gate.ppo.batch_size=32", "gate.low_level_fraction=0.5"])
+                                 "algo.ppo.n_steps=64", "algo.ppo.batch_size=32", "gate.low_level_fraction=0.5"])
     data, client = _metrics(tmp_path, res["run_id"])
     assert "eval/success_rate" in data.metrics and "final/success_rate" in data.metrics
     arts = {a.path for a in client.list_artifacts(res["run_id"])}
     assert {"model.zip", "low_level.zip"} <= arts
     # the gate can start from a saved low level (here: the one just trained)
-    cfg2, res2 = _smoke(tmp_path / "b", ["experiment=llm_sac_ppo_gate", "guidance=off", "gate.ppo.n_steps=64",
-                                         "gate.ppo.batch_size=32", f"gate.low_level={tmp_path}/run/low_level.zip"])
+    cfg2, res2 = _smoke(tmp_path / "b", ["experiment=llm_sac_ppo_gate", "guidance=off", "algo.ppo.n_steps=64",
+                                         "algo.ppo.batch_size=32", f"gate.low_level={tmp_path}/run/low_level.zip"])
     assert res2["success_rate"] == res2["success_rate"]
 
 
@@ -140,7 +140,9 @@ def test_gate_reward_is_potential_based():
     assert r == pytest.approx(-0.1, abs=1e-6)
 
 
-def test_resume_after_kill_continues_the_run_without_duplicate_metrics(tmp_path):
+def _kill_and_resume(tmp_path, overrides, killed_when, total):
+    """Start a real training process, SIGKILL it once ``killed_when(state.json)`` holds, resume it;
+    returns (state at the kill, MLflow client, the run)."""
     import os
     import signal
     import subprocess
@@ -150,38 +152,67 @@ def test_resume_after_kill_continues_the_run_without_duplicate_metrics(tmp_path)
     import mlflow
 
     run_dir, uri = tmp_path / "run", f"sqlite:///{tmp_path}/mlflow.db"
-    args = [sys.executable, "-m", "prompted_explore.train", "experiment=heuristic_sac_shaping", "budget=quick",
-            "budget.total_steps=600", "budget.checkpoint_every=150", "budget.eval_every=150", "budget.eval_episodes=2",
-            "budget.final_eval_episodes=2", "guidance.t_guide=200", "algo.learning_starts=50", "algo.batch_size=32",
-            "logger.log_every=50", "logger.progress_bar=false", "logger.gif=false",
-            f"logger.tracking_uri={uri}", f"hydra.run.dir={run_dir}"]
+    args = [sys.executable, "-m", "prompted_explore.train", *overrides, "budget=quick",
+            f"budget.total_steps={total}", "budget.eval_episodes=2", "budget.final_eval_episodes=2",
+            "algo.learning_starts=50", "algo.batch_size=32", "logger.log_every=50", "logger.progress_bar=false",
+            "logger.gif=false", f"logger.tracking_uri={uri}", f"hydra.run.dir={run_dir}"]
     env = {**os.environ, "PYTHONUNBUFFERED": "1"}
     proc = subprocess.Popen(args, cwd=tmp_path, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     state = run_dir / "checkpoint" / "state.json"
-    for _ in range(600):  # poll (bounded) until the second checkpoint is on disk
-        if state.exists() and json.loads(state.read_text())["num_timesteps"] >= 300:
+    for _ in range(1500):  # poll (bounded) until the wanted checkpoint is on disk
+        if state.exists() and killed_when(json.loads(state.read_text())):
             break
         if proc.poll() is not None:
             pytest.fail("training ended before it could be killed")
         time.sleep(0.2)
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait()
-    killed_at = json.loads(state.read_text())["num_timesteps"]
-    assert 300 <= killed_at < 600
+    killed = json.loads(state.read_text())
     done = subprocess.run([*args, "resume=true"], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr[-3000:]
     client = mlflow.tracking.MlflowClient(tracking_uri=uri)
     runs = client.search_runs([client.get_experiment_by_name("prompted-explore").experiment_id])
     assert len(runs) == 1  # the same MLflow run was continued
     run = runs[0]
-    assert "final/success_rate" in run.data.metrics
+    assert run.info.status == "FINISHED" and "final/success_rate" in run.data.metrics
     for key in ("eval/success_rate", "train/epsilon", "perf/steps_per_s"):
         steps = [m.step for m in client.get_metric_history(run.info.run_id, key)]
         assert len(steps) == len(set(steps)), (key, steps)  # nothing logged twice
-        assert max(steps) >= 450
-    assert json.loads(state.read_text())["num_timesteps"] == 600
+        assert max(steps) >= total - 150
+    assert json.loads(state.read_text())["num_timesteps"] == total
+    return killed, client, run
 
 
+def test_resume_after_kill_continues_the_run_without_duplicate_metrics(tmp_path):
+    killed, client, run = _kill_and_resume(
+        tmp_path, ["experiment=heuristic_sac_shaping", "budget.checkpoint_every=150", "budget.eval_every=150",
+                   "guidance.t_guide=200"],
+        lambda s: s["num_timesteps"] >= 300, total=600)
+    assert 300 <= killed["num_timesteps"] < 600
+    assert any(k.startswith("losses/") for k in run.data.metrics)  # SB3's logger reaches MLflow after resume too
+
+
+def test_resume_after_kill_in_the_gate_phase(tmp_path):
+    killed, client, run = _kill_and_resume(
+        tmp_path, ["experiment=llm_sac_ppo_gate", "proposer=heuristic", "guidance.t_guide=150",
+                   "budget.checkpoint_every=100", "budget.eval_every=100", "gate.low_level_fraction=0.5",
+                   "algo.ppo.n_steps=64", "algo.ppo.batch_size=32"],
+        lambda s: s.get("phase") == "gate" and s["phase_timesteps"] >= 100, total=500)
+    assert killed["phase"] == "gate" and killed["low_steps"] == 250
+    assert 350 <= killed["num_timesteps"] < 500
+    evals = [m.step for m in client.get_metric_history(run.info.run_id, "eval/success_rate")]
+    assert sorted(evals) == [100, 200, 300, 400, 500]  # SAC phase, then the gate; none lost, none twice
+    assert run.data.metrics["final/llm_actions"] > 0  # the SAC phase's guidance counts survived the kill
+
+
+def test_gate_needs_its_algo():
+    from prompted_explore.train import check_consistency
+
+    with pytest.raises(ValueError, match="algo=ppo_gate"):
+        check_consistency(_compose(["gate=ppo"]))
+    with pytest.raises(ValueError, match="gate=ppo"):
+        check_consistency(_compose(["algo=ppo_gate"]))
+    check_consistency(_compose(["experiment=llm_sac_ppo_gate"]))
 
 
 def _sweep(tmp_path, overrides):

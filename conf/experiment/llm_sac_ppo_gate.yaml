@@ -4,4 +4,5 @@ defaults:
   - override /guidance: window
   - override /shaping: push_first
   - override /gate: ppo
+  - override /algo: ppo_gate
 method: llm_sac_ppo_gate

@@ -1,4 +1,5 @@
-# PPO high-level gate over a SAC low-level controller (Sec. III-G).
+# PPO high-level gate over a SAC low-level controller (Sec. III-G): the gate's reward and budget.
+# Needs algo=ppo_gate (the PPO hyperparameters); experiment=llm_sac_ppo_gate sets both.
 # Budget: with low_level unset, the SAC low level trains first on low_level_fraction of
 # budget.total_steps (guided and shaped like the other methods), then the gate trains on the rest,
 # so the method's total env steps equal every other method's. With low_level given (a .zip path or
@@ -13,10 +14,3 @@ lambda_init: 0.0
 clearance: 0.04          # normalises Phi (room a finger needs beside the target, m)
 low_level: null
 low_level_fraction: 0.7
-ppo:
-  n_steps: 256
-  batch_size: 64
-  n_epochs: 10
-  learning_rate: 3.0e-4
-  ent_coef: 0.01
-  net_arch: [64, 64]

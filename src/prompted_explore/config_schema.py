@@ -41,6 +41,16 @@ class GuidanceConf:
 
 
 @dataclass
+class PPOConf:
+    n_steps: int = 256
+    batch_size: int = 64
+    n_epochs: int = 10
+    learning_rate: float = 3e-4
+    ent_coef: float = 0.01
+    net_arch: list = field(default_factory=lambda: [64, 64])
+
+
+@dataclass
 class AlgoConf:
     name: str = MISSING
     learning_rate: float = 3e-4
@@ -54,6 +64,7 @@ class AlgoConf:
     net_arch: list = field(default_factory=lambda: [256, 256])
     ent_coef: str = "auto"
     torch_threads: int = 1
+    ppo: Optional[PPOConf] = None  # algo=ppo_gate only: the gate's PPO hyperparameters
 
 
 @dataclass
@@ -85,16 +96,6 @@ class PathsConf:
 
 
 @dataclass
-class PPOConf:
-    n_steps: int = 256
-    batch_size: int = 64
-    n_epochs: int = 10
-    learning_rate: float = 3e-4
-    ent_coef: float = 0.01
-    net_arch: list = field(default_factory=lambda: [64, 64])
-
-
-@dataclass
 class GateConf:
     name: str = MISSING  # none | ppo
     enabled: bool = False
@@ -106,7 +107,6 @@ class GateConf:
     clearance: float = 0.04
     low_level: Optional[str] = None  # path to a SAC .zip or runs:/<run_id>/model.zip; None: train it first
     low_level_fraction: float = 0.7  # share of the budget for the low-level SAC when it is trained here
-    ppo: PPOConf = field(default_factory=PPOConf)
 
 
 @dataclass

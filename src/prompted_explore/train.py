@@ -53,10 +53,8 @@ def build_mixer(cfg: DictConfig, output_dir: Path):
 
 def build_model(cfg: DictConfig, env, mixer):
     import torch
-    from stable_baselines3.common.logger import HumanOutputFormat, Logger
 
     from prompted_explore.agents.guided_sac import GuidedSAC
-    from prompted_explore.tracking.sb3_writer import MLflowOutputFormat
 
     torch.set_num_threads(cfg.algo.torch_threads)
     a = cfg.algo
@@ -66,8 +64,7 @@ def build_model(cfg: DictConfig, env, mixer):
         learning_starts=a.learning_starts, gamma=a.gamma, tau=a.tau, train_freq=a.train_freq,
         gradient_steps=a.gradient_steps, ent_coef=a.ent_coef, policy_kwargs={"net_arch": list(a.net_arch)},
     )
-    model.set_logger(Logger(folder=None, output_formats=[MLflowOutputFormat()]))
-    _ = HumanOutputFormat  # SB3's console logger stays available to users who add it
+    attach_mlflow_logger(model)
     return model
 
 
@@ -106,39 +103,72 @@ def load_low_level(ref: str):
     return SAC.load(ref, device="cpu")
 
 
-def train_gate(cfg: DictConfig, low_level, mixer, eval_env, steps: int, offset: int, reached: dict):
-    from stable_baselines3 import PPO
-    from stable_baselines3.common.monitor import Monitor
-
-    from prompted_explore.agents.callbacks import TrainingCallback
-    from prompted_explore.agents.ppo_gate import GateConfig, GateEnv, GatePolicy
-    from prompted_explore.envs.env import PushGraspEnv
-
-    g = cfg.gate
-    gate_cfg = GateConfig(k_prog=g.k_prog, k_grasp=g.k_grasp, gamma=cfg.algo.gamma, target_grasp_rate=g.target_grasp_rate,
-                          dual_lr=g.dual_lr, lambda_init=g.lambda_init, clearance=g.clearance)
-    base = PushGraspEnv(config=OmegaConf.to_container(cfg.env, resolve=True))
-    env = GateEnv(base, low_level, gate_cfg, mixer)
-    if mixer is not None:
-        env.t = offset  # the guidance window counts env steps of the whole method
-    gate = PPO("MlpPolicy", Monitor(env), seed=cfg.seed, device="cpu", verbose=0, gamma=cfg.algo.gamma,
-               n_steps=g.ppo.n_steps, batch_size=g.ppo.batch_size, n_epochs=g.ppo.n_epochs,
-               learning_rate=g.ppo.learning_rate, ent_coef=g.ppo.ent_coef, policy_kwargs={"net_arch": list(g.ppo.net_arch)})
+def attach_mlflow_logger(model) -> None:
+    """SB3's logger (losses/*, train/*) goes to MLflow; a loaded model needs it set again."""
     from stable_baselines3.common.logger import Logger
 
     from prompted_explore.tracking.sb3_writer import MLflowOutputFormat
 
-    gate.set_logger(Logger(folder=None, output_formats=[MLflowOutputFormat()]))
+    model.set_logger(Logger(folder=None, output_formats=[MLflowOutputFormat()]))
+
+
+def check_consistency(cfg: DictConfig) -> None:
+    """Cross-group rules a schema cannot express; fail before any work is done."""
+    if cfg.gate.enabled and cfg.algo.get("ppo") is None:
+        raise ValueError("gate=ppo needs algo=ppo_gate (the gate's PPO hyperparameters); experiment=llm_sac_ppo_gate sets both")
+    if not cfg.gate.enabled and cfg.algo.get("ppo") is not None:
+        raise ValueError("algo=ppo_gate trains a PPO gate: use it with gate=ppo")
+
+
+def train_gate(cfg: DictConfig, low_level, mixer, eval_env, steps: int, offset: int, reached: dict, run_id: str,
+               ckpt_dir: Path, state: dict | None, carry: dict):
+    """Phase 2 of the gate method: PPO over the low level for ``steps`` env steps after ``offset``.
+
+    Checkpointed like the SAC phase (PPO model, dual variable, counters, RNG); ``state`` is a gate-phase
+    checkpoint to continue from, ``carry`` what the SAC phase leaves for the end of the run.
+    """
+    from stable_baselines3 import PPO
+    from stable_baselines3.common.monitor import Monitor
+
+    from prompted_explore.agents.callbacks import TrainingCallback
+    from prompted_explore.agents.checkpoint import CheckpointCallback, restore, restore_run_state
+    from prompted_explore.agents.ppo_gate import GateConfig, GateEnv, GatePolicy
+    from prompted_explore.envs.env import PushGraspEnv
+
+    g, p = cfg.gate, cfg.algo.ppo
+    gate_cfg = GateConfig(k_prog=g.k_prog, k_grasp=g.k_grasp, gamma=cfg.algo.gamma, target_grasp_rate=g.target_grasp_rate,
+                          dual_lr=g.dual_lr, lambda_init=g.lambda_init, clearance=g.clearance)
+    base = PushGraspEnv(config=OmegaConf.to_container(cfg.env, resolve=True))
+    env = GateEnv(base, low_level, gate_cfg, mixer)
+    env.t = offset  # the guidance window counts env steps of the whole method
+    gate = None
     cb = TrainingCallback(eval_env, cfg.budget.eval_every, cfg.budget.eval_episodes, cfg.budget.thresholds, cfg.seed,
                           offset + steps, cfg.logger.log_every, cfg.logger.progress_bar,
                           make_policy=lambda: GatePolicy(gate, low_level), step_offset=offset, reached=reached)
-    gate.learn(total_timesteps=steps, callback=cb)
+    done = 0
+    if state is not None and state.get("phase") == "gate":
+        if state["phase_timesteps"] > 0:
+            gate, state = restore(ckpt_dir, PPO, Monitor(env), mixer, cb)
+            done = int(state["phase_timesteps"])
+        else:  # killed between the phases: only the run state to restore
+            restore_run_state(ckpt_dir, mixer, cb)
+        env.load_state(state["gate_env"])
+    if gate is None:
+        gate = PPO("MlpPolicy", Monitor(env), seed=cfg.seed, device="cpu", verbose=0, gamma=cfg.algo.gamma,
+                   n_steps=p.n_steps, batch_size=p.batch_size, n_epochs=p.n_epochs, learning_rate=p.learning_rate,
+                   ent_coef=p.ent_coef, policy_kwargs={"net_arch": list(p.net_arch)})
+    attach_mlflow_logger(gate)
+    callbacks = [cb]
+    if cfg.budget.checkpoint_every > 0:
+        callbacks.append(CheckpointCallback(ckpt_dir, cfg.budget.checkpoint_every, run_id, cb, mixer, step_offset=offset,
+                                            extra=lambda: {"phase": "gate", "gate_env": env.state(), **carry}))
+    gate.learn(total_timesteps=steps - done, callback=callbacks, reset_num_timesteps=done == 0)
     return gate, env, cb
 
 
 def train(cfg: DictConfig) -> dict:
     from prompted_explore.agents.callbacks import TrainingCallback
-    from prompted_explore.agents.checkpoint import CheckpointCallback, read_checkpoint, restore
+    from prompted_explore.agents.checkpoint import CheckpointCallback, read_checkpoint, restore, write_checkpoint
     from prompted_explore.agents.guided_sac import GuidedSAC
     from prompted_explore.envs.rendering import record_episode
     from prompted_explore.envs.scene import load_scene_dir
@@ -146,6 +176,7 @@ def train(cfg: DictConfig) -> dict:
     from prompted_explore.tracking.metric_buffer import BUFFER
     from prompted_explore.tracking.mlflow_store import flatten, import_mlflow, prepare_store
 
+    check_consistency(cfg)
     out = Path(cfg.paths.output_dir)
     out.mkdir(parents=True, exist_ok=True)
     mlflow = import_mlflow()
@@ -183,8 +214,15 @@ def train(cfg: DictConfig) -> dict:
         sources: dict = {}
         reached: dict = {}
         history: list = []
+        gate_phase = state is not None and state.get("phase") == "gate"
         if cfg.gate.enabled and cfg.gate.low_level:
             low_level, low_steps = load_low_level(cfg.gate.low_level), 0
+        elif gate_phase:  # the SAC phase is done: its model and what it counted are on disk
+            import torch
+            from stable_baselines3 import SAC
+
+            torch.set_num_threads(cfg.algo.torch_threads)
+            low_level, low_steps = SAC.load(out / "low_level.zip", device="cpu"), int(state["low_steps"])
         else:
             low_steps = int(total * cfg.gate.low_level_fraction) if cfg.gate.enabled else total
             env = build_env(cfg, training=True)
@@ -192,17 +230,27 @@ def train(cfg: DictConfig) -> dict:
                                   cfg.seed, total, cfg.logger.log_every, cfg.logger.progress_bar, reached=reached)
             if state is not None:
                 low_level, _ = restore(ckpt_dir, GuidedSAC, env, mixer, cb)
+                attach_mlflow_logger(low_level)
                 done = int(state["num_timesteps"])
             else:
                 low_level, done = build_model(cfg, env, mixer), 0
             callbacks = [cb, CheckpointCallback(ckpt_dir, every, run.info.run_id, cb, mixer)] if every > 0 else [cb]
             low_level.learn(total_timesteps=low_steps - done, callback=callbacks, reset_num_timesteps=state is None)
-            BUFFER.commit()
             sources = dict(low_level.action_sources)
             history += cb.history
             low_level.save(out / ("low_level.zip" if cfg.gate.enabled else "model.zip"))
+            if cfg.gate.enabled and every > 0:  # the phase boundary: a kill from here on resumes in the gate
+                write_checkpoint(ckpt_dir, None, run.info.run_id, low_steps, 0,
+                                 {"reached": {str(k): v for k, v in reached.items()}, "history": [], "recent": []}, mixer,
+                                 {"phase": "gate", "gate_env": {"lambda": cfg.gate.lambda_init, "t": low_steps, "sources": {}},
+                                  "low_steps": low_steps, "sac_sources": sources, "sac_history": history})
+            BUFFER.commit()
         if cfg.gate.enabled:
-            gate, gate_env, gcb = train_gate(cfg, low_level, mixer, eval_env, total - low_steps, low_steps, reached)
+            if gate_phase and not cfg.gate.low_level:
+                sources, history = dict(state["sac_sources"]), list(state["sac_history"])
+            carry = {"low_steps": low_steps, "sac_sources": dict(sources), "sac_history": list(history)}
+            gate, gate_env, gcb = train_gate(cfg, low_level, mixer, eval_env, total - low_steps, low_steps, reached,
+                                             run.info.run_id, ckpt_dir, state if gate_phase else None, carry)
             history += gcb.history
             BUFFER.commit()
             for k, v in gate_env.sources.items():

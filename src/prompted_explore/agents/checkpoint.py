@@ -1,4 +1,4 @@
-"""Checkpoints of a SAC run (model, replay buffer, guidance schedule/mixer and RNG state, callback
+"""Checkpoints of a run (model, replay buffer for SAC, guidance schedule/mixer and RNG state, callback
 state, MLflow run id), written atomically every N env steps; metrics are committed to MLflow only
 after the checkpoint that covers them is on disk (see tracking.metric_buffer)."""
 
@@ -8,11 +8,13 @@ import json
 import pickle
 import random
 import shutil
+from collections.abc import Callable
 from pathlib import Path
 
 import numpy as np
 import torch
 from stable_baselines3.common.callbacks import BaseCallback
+from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
 from prompted_explore.tracking.metric_buffer import BUFFER
 
@@ -32,37 +34,58 @@ def set_rng_state(state: dict) -> None:
 
 
 class CheckpointCallback(BaseCallback):
-    def __init__(self, directory: Path, every: int, run_id: str, training_cb, mixer=None) -> None:
+    """Every ``every`` env steps of the method: write a checkpoint, then commit the buffered metrics.
+
+    ``step_offset`` is the env steps an earlier phase already spent (the gate's SAC low level), so the
+    interval counts the method's env steps; ``extra`` adds phase-specific state (the gate's dual
+    variable and counters) to the checkpoint.
+    """
+
+    def __init__(self, directory: Path, every: int, run_id: str, training_cb, mixer=None, step_offset: int = 0,
+                 extra: Callable[[], dict] | None = None) -> None:
         super().__init__()
         self.dir = Path(directory)
         self.every = every
         self.run_id = run_id
         self.training_cb = training_cb
         self.mixer = mixer
+        self.step_offset = step_offset
+        self.extra = extra
 
     def _on_step(self) -> bool:
-        if self.every > 0 and self.num_timesteps % self.every == 0:
+        if self.every > 0 and (self.step_offset + self.num_timesteps) % self.every == 0:
             self.save()
             BUFFER.commit()  # only now: a kill before this loses the interval, never duplicates it
         return True
 
     def save(self) -> None:
-        tmp = self.dir.with_name(self.dir.name + ".tmp")
-        shutil.rmtree(tmp, ignore_errors=True)
-        tmp.mkdir(parents=True)
-        self.model.save(tmp / "model.zip")
-        self.model.save_replay_buffer(tmp / "replay.pkl")
-        with (tmp / "rng.pkl").open("wb") as f:
-            pickle.dump({"rng": rng_state(), "mixer": self.mixer.state() if self.mixer else None}, f)
-        (tmp / STATE).write_text(json.dumps({
-            "num_timesteps": self.num_timesteps, "run_id": self.run_id, "callback": self.training_cb.state(),
-        }))
-        old = self.dir.with_name(self.dir.name + ".old")
-        shutil.rmtree(old, ignore_errors=True)
-        if self.dir.exists():
-            self.dir.rename(old)
-        tmp.rename(self.dir)
-        shutil.rmtree(old, ignore_errors=True)
+        write_checkpoint(self.dir, self.model, self.run_id, self.step_offset + self.num_timesteps, self.num_timesteps,
+                         self.training_cb.state(), self.mixer, self.extra() if self.extra else {})
+
+
+def write_checkpoint(directory: Path, model, run_id: str, env_steps: int, phase_steps: int, callback_state: dict,
+                     mixer=None, extra: dict | None = None) -> None:
+    """Atomically replace ``directory`` with a checkpoint. ``model`` may be None (a phase boundary)."""
+    directory = Path(directory)
+    tmp = directory.with_name(directory.name + ".tmp")
+    shutil.rmtree(tmp, ignore_errors=True)
+    tmp.mkdir(parents=True)
+    if model is not None:
+        model.save(tmp / "model.zip")
+        if isinstance(model, OffPolicyAlgorithm):
+            model.save_replay_buffer(tmp / "replay.pkl")
+    with (tmp / "rng.pkl").open("wb") as f:
+        pickle.dump({"rng": rng_state(), "mixer": mixer.state() if mixer else None}, f)
+    (tmp / STATE).write_text(json.dumps({
+        "num_timesteps": env_steps, "phase_timesteps": phase_steps, "run_id": run_id, "callback": callback_state,
+        "phase": "sac", **(extra or {}),
+    }))
+    old = directory.with_name(directory.name + ".old")
+    shutil.rmtree(old, ignore_errors=True)
+    if directory.exists():
+        directory.rename(old)
+    tmp.rename(directory)
+    shutil.rmtree(old, ignore_errors=True)
 
 
 def read_checkpoint(directory: Path) -> dict | None:
@@ -72,17 +95,26 @@ def read_checkpoint(directory: Path) -> dict | None:
     return json.loads(path.read_text())
 
 
-def restore(directory: Path, model_cls, env, mixer, training_cb):
-    """Load model + replay buffer and restore mixer, RNG and callback state from a checkpoint."""
+def restore_run_state(directory: Path, mixer, training_cb) -> dict:
+    """Restore RNG, mixer and callback state from a checkpoint; returns its state.json."""
     directory = Path(directory)
     state = read_checkpoint(directory)
-    model = model_cls.load(directory / "model.zip", env=env, device="cpu")
-    model.load_replay_buffer(directory / "replay.pkl")
-    model.mixer = mixer
     with (directory / "rng.pkl").open("rb") as f:
         extra = pickle.load(f)
     set_rng_state(extra["rng"])
     if mixer is not None and extra["mixer"] is not None:
         mixer.load_state(extra["mixer"])
     training_cb.load_state(state["callback"])
+    return state
+
+
+def restore(directory: Path, model_cls, env, mixer, training_cb):
+    """Load the model (and its replay buffer, if off-policy), then the run state, from a checkpoint."""
+    directory = Path(directory)
+    model = model_cls.load(directory / "model.zip", env=env, device="cpu")
+    if (directory / "replay.pkl").exists():
+        model.load_replay_buffer(directory / "replay.pkl")
+    if hasattr(model, "mixer"):
+        model.mixer = mixer
+    state = restore_run_state(directory, mixer, training_cb)
     return model, state

@@ -74,6 +74,14 @@ class GateEnv(gym.Wrapper):
         self._ep_steps = 0
         self.sources = {"llm": 0, "policy": 0}
 
+    def state(self) -> dict:
+        """What a checkpoint keeps: the dual variable, the guidance clock and the source counters."""
+        return {"lambda": self.dual.value, "t": self.t, "sources": dict(self.sources)}
+
+    def load_state(self, state: dict) -> None:
+        self.dual.value, self.t = float(state["lambda"]), int(state["t"])
+        self.sources.update(state["sources"])
+
     def reset(self, **kwargs):
         obs, info = self.env.reset(**kwargs)
         self._obs = obs
