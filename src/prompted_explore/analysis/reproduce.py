@@ -1,6 +1,6 @@
 """``make reproduce-table``: run the Table I runs that are missing, then build the table.
 
-    python -m prompted_explore.analysis.reproduce --profile paper|quick [--dry-run] [--out experiments/results/<profile>]
+    python -m prompted_explore.analysis.reproduce --profile paper|quick [--seeds 0 1] [--dry-run] [--out DIR]
 
 A run is identified by its resolved config (the ``config_hash`` tag, see ``train.config_hash``):
 only (method, seed) pairs without a FINISHED run of the same hash are launched, as one Hydra
@@ -70,10 +70,14 @@ def main(argv=None) -> int:
     ap.add_argument("--experiment", default="prompted-explore")
     ap.add_argument("--out", type=Path, default=None)
     ap.add_argument("--n-jobs", type=int, default=2)
+    ap.add_argument("--seeds", type=int, nargs="+", default=None,
+                    help="run only these of the profile's seeds (a long reproduction can be continued later)")
     ap.add_argument("--dry-run", action="store_true", help="list the missing runs, launch nothing")
     ap.add_argument("overrides", nargs="*", help="extra Hydra overrides applied to every run (part of its identity)")
     args = ap.parse_args(argv)
-    profile = PROFILES[args.profile]
+    profile = dict(PROFILES[args.profile])
+    if args.seeds is not None:
+        profile["seeds"] = sorted(set(args.seeds))
     from prompted_explore.tracking.mlflow_store import prepare_store
 
     prepare_store(args.tracking_uri, args.experiment)
