@@ -33,7 +33,7 @@ sweep: $(STAMP) ## Table I methods x 5 seeds, 2 local jobs (ARGS="budget=paper" 
 	$(PY) -m prompted_explore.train -m sweep=method_seeds hydra/launcher=joblib hydra.launcher.n_jobs=2 $(ARGS)
 
 PROFILE ?= paper
-reproduce-table: $(STAMP) ## run the missing Table I runs (PROFILE=paper|quick), then write experiments/results/$(PROFILE)
+reproduce-table: $(STAMP) ## run the missing runs (PROFILE=paper|quick), then Table I, figures, ablation into experiments/results/$(PROFILE)
 	$(PY) -m prompted_explore.analysis.reproduce --profile $(PROFILE)
 
 table: $(STAMP) ## Table I (mean, 95 % CI, seeds, paper figures) from the MLflow store into outputs/results

@@ -1,5 +1,6 @@
 """The Table I builder on a synthetic MLflow store, against hand-computed means and intervals."""
 
+import json
 import math
 from pathlib import Path
 
@@ -70,21 +71,96 @@ def test_paper_reference_matches_shared_copy():
     assert paper_reference() == yaml.safe_load(shared.read_text())
 
 
+@pytest.fixture()
+def fixture_store(tmp_path):
+    from fixture_store import build
+
+    uri = f"sqlite:///{tmp_path}/fixture.db"
+    build(uri)
+    return uri
+
+
+def test_curves_and_steps_to_threshold_by_hand(fixture_store, tmp_path):
+    from prompted_explore.analysis.curves import curve_summary, plot_time_to_success, steps_to_threshold, success_curves
+    from prompted_explore.analysis.table import at_default_window
+
+    runs = at_default_window(load_runs(fixture_store))
+    assert sorted(runs["tags.method"]) == ["heuristic_sac_shaping", *["llm_sac_shaping"] * 3, *["sac_shaping"] * 2]
+    curves = success_curves(fixture_store, runs)
+    s = curve_summary(curves).set_index(["method", "step"])
+    llm = s.loc[("llm_sac_shaping", 1000)]
+    assert llm["n"] == 3 and llm["mean"] == pytest.approx(0.7)
+    assert llm["ci95"] == pytest.approx(4.302652729911275 * 0.1 / math.sqrt(3))
+    reach = steps_to_threshold(curves, 0.7).groupby("method")["steps"]
+    assert reach.mean()["llm_sac_shaping"] == pytest.approx((1000 + 1500 + 1000) / 3)
+    assert reach.count()["sac_shaping"] == 1  # seed 0 never got to 0.7
+    paths = plot_time_to_success(curves, tmp_path / "fig")
+    for p in paths.values():
+        assert p.stat().st_size > 1000
+    assert Path(paths["png"]).read_bytes()[:4] == b"\x89PNG" and Path(paths["pdf"]).read_bytes()[:4] == b"%PDF"
+
+
+def test_guidance_window_summary_by_hand(fixture_store, tmp_path):
+    from prompted_explore.analysis.curves import plot_guidance_window, success_curves, window_markdown, window_summary
+
+    runs = load_runs(fixture_store)
+    w = window_summary(runs, success_curves(fixture_store, runs)).set_index("t_guide")
+    assert list(w.index) == [0, 500, 1000]
+    assert w.loc[0, "seeds"] == 2 and w.loc[0, "success_pct"] == pytest.approx(65.0) and w.loc[0, "reached"] == 1
+    assert w.loc[500, "success_pct"] == pytest.approx(90.0) and w.loc[500, "reached"] == 3
+    assert w.loc[1000, "steps_to_0.7"] == pytest.approx(1000.0) and w.loc[1000, "reached"] == 1
+    assert "| 1000 | 2 | 70.0 ± 254.1 | 1000 (1/2) |" in window_markdown(w.reset_index())
+    assert plot_guidance_window(w.reset_index(), tmp_path)["png"].stat().st_size > 1000
+
+
+def test_ablation_table_by_hand(fixture_store, tmp_path):
+    from prompted_explore.analysis.ablation import ablation_table, to_markdown, write_ablation
+    from prompted_explore.analysis.curves import success_curves
+    from prompted_explore.analysis.table import at_default_window
+
+    runs = at_default_window(load_runs(fixture_store))
+    t = ablation_table(runs, success_curves(fixture_store, runs)).set_index("method")
+    assert t.loc["heuristic_sac_shaping", "success_pct"] == pytest.approx(75.0)
+    assert t.loc["heuristic_sac_shaping", "steps_to_0.7"] == pytest.approx(1000.0)
+    assert t.loc["llm_sac_shaping", "proposer"] == "LLM (embedded/gemma-3-270m)"
+    assert t.loc["llm_sac_shaping", "llm_actions"] == pytest.approx(100.0)
+    assert t.loc["random_sac_shaping", "seeds"] == 0  # not run: shown, not invented
+    md = to_markdown(t.reset_index())
+    assert "| sac_shaping | none | push-first | 2 | 65.0 ± 63.5 |" in md
+    assert all(line.count("|") == 9 for line in md.splitlines())
+    assert write_ablation(t.reset_index(), tmp_path)["tex"].exists()
+
+
 def test_reproduce_runs_only_what_is_missing(tmp_path, monkeypatch):
     from prompted_explore.analysis import reproduce
 
-    monkeypatch.setitem(reproduce.PROFILES, "tiny", {"budget": "quick", "seeds": [0], "methods": ["sac_shaping"], "extra": []})
+    monkeypatch.setitem(reproduce.PROFILES, "tiny", {"budget": "quick", "seeds": [0], "t_guide": []})
+    monkeypatch.setattr(reproduce, "TABLE_I", {"sac_shaping": "SAC + reward shaping (no LLM)"})
     uri = f"sqlite:///{tmp_path}/mlflow.db"
-    tiny = ["budget.total_steps=100", "budget.eval_every=0", "budget.final_eval_episodes=2", "budget.checkpoint_every=0",
-            "algo.learning_starts=50", "algo.batch_size=16", "logger.gif=false", f"hydra.sweep.dir={tmp_path}/sweep"]
+    tiny = ["budget.total_steps=100", "budget.eval_every=50", "budget.eval_episodes=2", "budget.final_eval_episodes=2",
+            "budget.checkpoint_every=0", "algo.learning_starts=50", "algo.batch_size=16", "logger.gif=false",
+            f"hydra.sweep.dir={tmp_path}/sweep"]
     launched = []
     real_launch = reproduce.launch
     monkeypatch.setattr(reproduce, "launch", lambda missing, *a: (launched.append(list(missing)), real_launch(missing, *a)))
     out = tmp_path / "results"
-    assert reproduce.main(["--profile", "tiny", "--tracking-uri", uri, "--out", str(out), "--n-jobs", "1", *tiny]) == 0
-    assert launched == [[("sac_shaping", 0)]]
-    assert (out / "table1.md").exists() and (out / "runs.csv").exists() and (out / "meta.json").exists()
+    args = ["--profile", "tiny", "--parts", "table", "--tracking-uri", uri, "--out", str(out), "--n-jobs", "1", *tiny]
+    assert reproduce.main(args) == 0
+    assert launched == [[("sac_shaping", 0, ())]]
+    for name in ("table1.md", "runs.csv", "meta.json", "summary.md", "time_to_success.png", "time_to_success.pdf"):
+        assert (out / name).exists(), name
     # a second invocation finds the run by its config hash and launches nothing
-    assert reproduce.main(["--profile", "tiny", "--tracking-uri", uri, "--out", str(out), "--n-jobs", "1", *tiny]) == 0
-    assert launched == [[("sac_shaping", 0)]]
+    assert reproduce.main(args) == 0
+    assert launched == [[("sac_shaping", 0, ())]]
     assert "| SAC + reward shaping (no LLM) | 1 |" in (out / "table1.md").read_text()
+    assert json.loads((out / "meta.json").read_text())["launched"] == []
+
+
+def test_reproduce_plans_every_part():
+    from prompted_explore.analysis.reproduce import PROFILES, planned_jobs
+
+    jobs = planned_jobs(PROFILES["paper"], ["table", "ablation", "window"])
+    assert len(jobs["table"]) == 15 and len(jobs["ablation"]) == 30
+    assert ("llm_sac_shaping", 4, ("guidance.t_guide=10000",)) in jobs["window"]
+    distinct = {j for js in jobs.values() for j in js}
+    assert len(distinct) == 15 + 4 * 5 + 3 * 5  # shared runs are planned once

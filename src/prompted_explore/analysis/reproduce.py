@@ -1,11 +1,17 @@
-"""``make reproduce-table``: run the Table I runs that are missing, then build the table.
+"""``make reproduce-table``: run the runs that are missing, then build Table I, the figures and the
+ablation table from MLflow.
 
-    python -m prompted_explore.analysis.reproduce --profile paper|quick [--seeds 0 1] [--dry-run] [--out DIR]
+    python -m prompted_explore.analysis.reproduce --profile paper|quick [--seeds 0 1] [--parts table ablation window]
+                                                  [--dry-run] [--out DIR] [extra Hydra overrides]
 
-A run is identified by its resolved config (the ``config_hash`` tag, see ``train.config_hash``):
-only (method, seed) pairs without a FINISHED run of the same hash are launched, as one Hydra
-joblib multirun per method, so a second invocation launches nothing. Then Table I is written with
-a per-run summary CSV exported from MLflow and a metadata file (command, commit, wall time, seeds).
+Parts: ``table`` (the three Table I methods), ``ablation`` (heuristic / random proposers, sparse
+reward), ``window`` (llm_sac_shaping at the profile's other T_guide values; T_guide = 0 is the
+SAC + shaping run). A run is identified by its resolved config (the ``config_hash`` tag, see
+``train.config_hash``): only runs without a FINISHED run of the same hash are launched, as one Hydra
+joblib multirun per (method, overrides), so a second invocation launches nothing. Written to
+``--out``: table1.{md,csv,tex}, time_to_success.{png,pdf}, guidance_window.{png,pdf} with
+window.{md,csv}, ablation.{md,csv,tex}, runs.csv (per-run summary exported from MLflow), summary.md
+and meta.json (command, commit, wall time, seeds, what was launched).
 """
 
 from __future__ import annotations
@@ -17,16 +23,42 @@ import sys
 import time
 from pathlib import Path
 
+import pandas as pd
+
+from prompted_explore.analysis.ablation import ABLATION, ablation_table, write_ablation
+from prompted_explore.analysis.curves import (
+    plot_guidance_window,
+    plot_time_to_success,
+    success_curves,
+    window_markdown,
+    window_summary,
+)
 from prompted_explore.analysis.table import TABLE_I, load_runs, table_one, to_markdown, write_table
 
 ROOT = Path(__file__).resolve().parents[3]
+PARTS = ("table", "ablation", "window")
 PROFILES = {
-    "paper": {"budget": "paper", "seeds": [0, 1, 2, 3, 4], "methods": list(TABLE_I), "extra": []},
-    "quick": {"budget": "quick", "seeds": [0], "methods": list(TABLE_I), "extra": []},
+    "paper": {"budget": "paper", "seeds": [0, 1, 2, 3, 4], "t_guide": [1000, 2500, 10000]},
+    "quick": {"budget": "quick", "seeds": [0], "t_guide": [1000]},
 }
+Job = tuple[str, int, tuple[str, ...]]  # (method, seed, extra overrides)
 
 
-def planned_hashes(profile: dict, extra: list[str]) -> dict[tuple[str, int], str]:
+def planned_jobs(profile: dict, parts: list[str]) -> dict[str, list[Job]]:
+    """The runs each part needs (parts share runs: the default llm_sac_shaping is in all three)."""
+    seeds = profile["seeds"]
+    jobs: dict[str, list[Job]] = {}
+    if "table" in parts:
+        jobs["table"] = [(m, s, ()) for m in TABLE_I for s in seeds]
+    if "ablation" in parts:
+        jobs["ablation"] = [(m, s, ()) for m in ABLATION for s in seeds]
+    if "window" in parts:
+        jobs["window"] = [(m, s, ()) for m in ("sac_shaping", "llm_sac_shaping") for s in seeds] + [
+            ("llm_sac_shaping", s, (f"guidance.t_guide={t}",)) for t in profile["t_guide"] for s in seeds]
+    return jobs
+
+
+def planned_hashes(profile: dict, jobs: list[Job], extra: list[str]) -> dict[Job, str]:
     from hydra import compose, initialize_config_dir
     from hydra.core.global_hydra import GlobalHydra
 
@@ -37,41 +69,88 @@ def planned_hashes(profile: dict, extra: list[str]) -> dict[tuple[str, int], str
     GlobalHydra.instance().clear()
     out = {}
     with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-        for method in profile["methods"]:
-            for seed in profile["seeds"]:
-                cfg = compose("train", overrides=[f"experiment={method}", f"seed={seed}", f"budget={profile['budget']}", *extra])
-                out[(method, seed)] = config_hash(cfg)
+        for job in dict.fromkeys(jobs):
+            method, seed, over = job
+            cfg = compose("train", overrides=[f"experiment={method}", f"seed={seed}", f"budget={profile['budget']}",
+                                              *over, *extra])
+            out[job] = config_hash(cfg)
     GlobalHydra.instance().clear()
     return out
 
 
-def missing_runs(tracking_uri: str, experiment: str, planned: dict) -> list[tuple[str, int]]:
+def missing_runs(tracking_uri: str, experiment: str, planned: dict[Job, str]) -> list[Job]:
     runs = load_runs(tracking_uri, experiment)
     have = set(runs["tags.config_hash"].dropna()) if "tags.config_hash" in runs else set()
-    return [key for key, h in planned.items() if h not in have]
+    return [job for job, h in planned.items() if h not in have]
 
 
-def launch(missing: list[tuple[str, int]], profile: dict, extra: list[str], tracking_uri: str, n_jobs: int) -> None:
-    by_method: dict[str, list[int]] = {}
-    for method, seed in missing:
-        by_method.setdefault(method, []).append(seed)
-    for method, seeds in by_method.items():
+def launch(missing: list[Job], profile: dict, extra: list[str], tracking_uri: str, n_jobs: int) -> None:
+    groups: dict[tuple[str, tuple[str, ...]], list[int]] = {}
+    for method, seed, over in missing:
+        groups.setdefault((method, over), []).append(seed)
+    for (method, over), seeds in groups.items():
         cmd = [sys.executable, "-m", "prompted_explore.train", "-m", f"experiment={method}",
-               f"seed={','.join(map(str, seeds))}", f"budget={profile['budget']}", "hydra/launcher=joblib",
+               f"seed={','.join(map(str, seeds))}", f"budget={profile['budget']}", *over, "hydra/launcher=joblib",
                f"hydra.launcher.n_jobs={n_jobs}", f"logger.tracking_uri={tracking_uri}", "logger.progress_bar=false", *extra]
         print("launching:", " ".join(cmd[2:]), flush=True)
         subprocess.run(cmd, cwd=ROOT, check=True)
 
 
+def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]], planned: dict[Job, str],
+                  out: Path, title: str) -> dict:
+    """Everything from MLflow: per part, the FINISHED runs of its planned hashes."""
+    runs = load_runs(tracking_uri, experiment)
+    if "tags.config_hash" not in runs:
+        runs = pd.DataFrame(columns=["run_id", "tags.method", "tags.config_hash", "metrics.final/success_rate"])
+    runs = runs.drop_duplicates("tags.config_hash", keep="first")  # newest first: one run per config
+
+    def part(name: str) -> pd.DataFrame:
+        hashes = {planned[j] for j in jobs.get(name, [])}
+        return runs[runs["tags.config_hash"].isin(hashes)]
+
+    every = runs[runs["tags.config_hash"].isin(set(planned.values()))]
+    curves = success_curves(tracking_uri, every) if len(every) else pd.DataFrame(
+        columns=["run_id", "method", "seed", "t_guide", "step", "value"])
+    out.mkdir(parents=True, exist_ok=True)
+    written: dict = {}
+    sections = [f"# {title}", ""]
+    if "table" in jobs:
+        t = table_one(part("table"))
+        written["table"] = write_table(t, out)
+        tab_curves = curves[curves["run_id"].isin(part("table")["run_id"])]
+        written["time_to_success"] = plot_time_to_success(tab_curves, out, title=f"Time to success ({title})")
+        sections += ["## Table I", "", to_markdown(t), "", "![time to success](time_to_success.png)", ""]
+    if "ablation" in jobs:
+        from prompted_explore.analysis.ablation import to_markdown as ablation_md
+
+        a = ablation_table(part("ablation"), curves)
+        written["ablation"] = write_ablation(a, out)
+        sections += ["## Proposer and shaping ablation", "", ablation_md(a), ""]
+    if "window" in jobs:
+        w = window_summary(part("window"), curves)
+        w.to_csv(out / "window.csv", index=False)
+        (out / "window.md").write_text(window_markdown(w) + "\n")
+        written["window"] = plot_guidance_window(w, out, title=f"Guidance window ({title}; T_guide = 0: no LLM)")
+        sections += ["## Guidance window", "", window_markdown(w), "",
+                     "![guidance window](guidance_window.png)", ""]
+    (out / "summary.md").write_text("\n".join(sections) + "\n")
+    keep = [c for c in every.columns if c.startswith(("tags.method", "tags.seed", "tags.config_hash", "metrics.final/",
+                                                      "metrics.time_to_success/", "run_id", "start_time", "end_time"))
+            or c == "params.guidance.t_guide"]
+    every[keep].to_csv(out / "runs.csv", index=False)
+    return written
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--profile", choices=sorted(PROFILES), default="paper")
+    ap.add_argument("--parts", nargs="+", choices=PARTS, default=list(PARTS))
+    ap.add_argument("--seeds", type=int, nargs="+", default=None,
+                    help="run only these of the profile's seeds (a long reproduction can be continued later)")
     ap.add_argument("--tracking-uri", default=f"sqlite:///{ROOT}/outputs/mlflow.db")
     ap.add_argument("--experiment", default="prompted-explore")
     ap.add_argument("--out", type=Path, default=None)
     ap.add_argument("--n-jobs", type=int, default=2)
-    ap.add_argument("--seeds", type=int, nargs="+", default=None,
-                    help="run only these of the profile's seeds (a long reproduction can be continued later)")
     ap.add_argument("--dry-run", action="store_true", help="list the missing runs, launch nothing")
     ap.add_argument("overrides", nargs="*", help="extra Hydra overrides applied to every run (part of its identity)")
     args = ap.parse_args(argv)
@@ -81,7 +160,8 @@ def main(argv=None) -> int:
     from prompted_explore.tracking.mlflow_store import prepare_store
 
     prepare_store(args.tracking_uri, args.experiment)
-    planned = planned_hashes(profile, args.overrides)
+    jobs = planned_jobs(profile, args.parts)
+    planned = planned_hashes(profile, [j for js in jobs.values() for j in js], args.overrides)
     missing = missing_runs(args.tracking_uri, args.experiment, planned)
     print(json.dumps({"planned": len(planned), "missing": [list(m) for m in missing]}), flush=True)
     if args.dry_run:
@@ -90,19 +170,14 @@ def main(argv=None) -> int:
     if missing:
         launch(missing, profile, args.overrides, args.tracking_uri, args.n_jobs)
     out = args.out or ROOT / "experiments" / "results" / args.profile
-    runs = load_runs(args.tracking_uri, args.experiment)
-    if "tags.config_hash" in runs:
-        runs = runs[runs["tags.config_hash"].isin(set(planned.values()))]
-    t = table_one(runs)
-    write_table(t, out)
-    keep = [c for c in runs.columns if c.startswith(("tags.method", "tags.seed", "tags.config_hash", "metrics.final/", "run_id"))]
-    runs[keep].to_csv(out / "runs.csv", index=False)
+    build_outputs(args.tracking_uri, args.experiment, jobs, planned, out, f"{args.profile} profile")
     commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     (out / "meta.json").write_text(json.dumps({
         "command": "python -m prompted_explore.analysis.reproduce " + " ".join(argv if argv is not None else sys.argv[1:]),
-        "commit": commit, "profile": args.profile, "seeds": profile["seeds"], "launched": [list(m) for m in missing],
+        "commit": commit, "profile": args.profile, "parts": args.parts, "seeds": profile["seeds"],
+        "planned_runs": len(planned), "launched": [list(m) for m in missing],
         "wall_time_s": round(time.time() - t0, 1)}, indent=1))
-    print(to_markdown(t))
+    print((out / "summary.md").read_text())
     return 0
 
 

@@ -57,6 +57,15 @@ def load_runs(tracking_uri: str, experiment: str = "prompted-explore") -> pd.Dat
     return df[df.get("tags.method").notna()] if "tags.method" in df else df.iloc[0:0]
 
 
+def at_default_window(runs: pd.DataFrame) -> pd.DataFrame:
+    """Runs at their budget's guidance window (or unguided): drops the T_guide sweep's other windows."""
+    cols = ("params.guidance.name", "params.guidance.t_guide", "params.budget.t_guide")
+    if runs.empty or not all(c in runs for c in cols):
+        return runs
+    keep = (runs[cols[0]] == "off") | (runs[cols[1]].astype(str) == runs[cols[2]].astype(str))
+    return runs[keep]
+
+
 def table_one(runs: pd.DataFrame, methods: dict = TABLE_I) -> pd.DataFrame:
     ref = {r["method"]: r for r in paper_reference()["table_1"]}
     rows = []

@@ -1,0 +1,177 @@
+"""Learning curves from the MLflow store: the time-to-success figure (the paper's Fig. 3) and the
+guidance-window figure (final success and time-to-0.7 against T_guide).
+
+Both read the periodic deterministic evaluation (``eval/success_rate``, LLM off, unshaped reward)
+of finished runs; steps are env steps of the whole method (the gate's SAC phase included).
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from prompted_explore.analysis.table import TABLE_I, _pm, mean_ci
+
+EVAL_KEY = "eval/success_rate"
+
+
+def success_curves(tracking_uri: str, runs: pd.DataFrame, key: str = EVAL_KEY) -> pd.DataFrame:
+    """One row per (run, eval step): run_id, method, seed, t_guide, step, value."""
+    from mlflow.tracking import MlflowClient
+
+    client = MlflowClient(tracking_uri=tracking_uri)
+    rows = []
+    for _, r in runs.iterrows():
+        for m in client.get_metric_history(r["run_id"], key):
+            rows.append({"run_id": r["run_id"], "method": r["tags.method"], "seed": r.get("tags.seed"),
+                         "t_guide": _t_guide(r), "step": int(m.step), "value": float(m.value)})
+    cols = ["run_id", "method", "seed", "t_guide", "step", "value"]
+    return pd.DataFrame(rows, columns=cols).sort_values(["run_id", "step"]).reset_index(drop=True)
+
+
+def _t_guide(row) -> int:
+    v = row.get("params.guidance.t_guide")
+    try:
+        return int(float(v))
+    except (TypeError, ValueError):
+        return 0
+
+
+def curve_summary(curves: pd.DataFrame, confidence: float = 0.95) -> pd.DataFrame:
+    """Per method and eval step: mean success, the Student-t half-width over seeds, and n."""
+    rows = []
+    for (method, step), g in curves.groupby(["method", "step"]):
+        m, h, n = mean_ci(g["value"].tolist(), confidence)
+        rows.append({"method": method, "step": step, "mean": m, "ci95": h, "n": n})
+    return pd.DataFrame(rows, columns=["method", "step", "mean", "ci95", "n"])
+
+
+def steps_to_threshold(curves: pd.DataFrame, threshold: float = 0.7) -> pd.DataFrame:
+    """Per run: the first eval step with success >= threshold (NaN where it never got there)."""
+    rows = []
+    for run_id, g in curves.groupby("run_id"):
+        hit = g[g["value"] >= threshold]
+        rows.append({"run_id": run_id, "method": g["method"].iloc[0], "t_guide": g["t_guide"].iloc[0],
+                     "steps": float(hit["step"].min()) if len(hit) else float("nan")})
+    return pd.DataFrame(rows, columns=["run_id", "method", "t_guide", "steps"])
+
+
+def _reach_label(per_run: pd.DataFrame) -> str:
+    reached = per_run["steps"].dropna()
+    if reached.empty:
+        return f"never reached (0/{len(per_run)} runs)"
+    m, h, _ = mean_ci(reached.tolist())
+    pm = f"{m:,.0f}" if math.isnan(h) else f"{m:,.0f} ± {h:,.0f}"
+    return f"{pm} steps ({len(reached)}/{len(per_run)} runs)"
+
+
+def plot_time_to_success(curves: pd.DataFrame, out: Path, threshold: float = 0.7,
+                         methods: dict = TABLE_I, title: str | None = None) -> dict[str, Path]:
+    """Fig. 3: success against training steps per method, mean with a 95 % band, the threshold line,
+    and steps-to-threshold (mean over the runs that reached it) in the legend and as a marker."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    summary = curve_summary(curves)
+    reach = steps_to_threshold(curves, threshold)
+    fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    for method, label in methods.items():
+        s = summary[summary["method"] == method].sort_values("step")
+        if s.empty:
+            continue
+        n = int(s["n"].max())
+        per_run = reach[reach["method"] == method]
+        line, = ax.plot(s["step"], s["mean"], marker="o", ms=3,
+                        label=f"{label} (n={n}); to {threshold:g}: {_reach_label(per_run)}")
+        band = s["ci95"].fillna(0.0)
+        ax.fill_between(s["step"], (s["mean"] - band).clip(0, 1), (s["mean"] + band).clip(0, 1),
+                        color=line.get_color(), alpha=0.2, lw=0)
+        crossed = s[s["mean"] >= threshold]
+        if len(crossed):  # where the mean curve first reaches the threshold
+            x = float(crossed["step"].iloc[0])
+            ax.axvline(x, color=line.get_color(), ls=":", lw=1)
+            ax.annotate(f"{x:,.0f}", (x, threshold), textcoords="offset points", xytext=(3, -12),
+                        color=line.get_color(), fontsize=8)
+    ax.axhline(threshold, color="grey", ls="--", lw=1)
+    ax.set_xlabel("training env steps")
+    ax.set_ylabel("eval success rate (deterministic, LLM off)")
+    ax.set_ylim(-0.02, 1.02)
+    ax.set_title(title or "Time to success")
+    ax.legend(fontsize=7, loc="upper left")
+    ax.grid(alpha=0.3)
+    return _save(fig, Path(out), "time_to_success")
+
+
+def window_summary(runs: pd.DataFrame, curves: pd.DataFrame, threshold: float = 0.7,
+                   methods: tuple[str, ...] = ("llm_sac_shaping", "sac_shaping")) -> pd.DataFrame:
+    """Per T_guide (SAC + shaping without guidance is T_guide = 0): final success and time-to-threshold."""
+    runs = runs[runs["tags.method"].isin(methods)].copy()
+    runs["t_guide"] = [_t_guide(r) for _, r in runs.iterrows()]
+    reach = steps_to_threshold(curves[curves["run_id"].isin(runs["run_id"])], threshold).set_index("run_id")
+    rows = []
+    for t, g in runs.groupby("t_guide"):
+        s, sh, n = mean_ci((g["metrics.final/success_rate"] * 100).tolist())
+        steps = reach.reindex(g["run_id"])["steps"]
+        reached = steps.dropna()
+        tm, th, _ = mean_ci(reached.tolist())
+        rows.append({"t_guide": int(t), "seeds": n, "success_pct": s, "success_ci95": sh,
+                     f"steps_to_{threshold:g}": tm, f"steps_to_{threshold:g}_ci95": th,
+                     "reached": int(len(reached))})
+    cols = ["t_guide", "seeds", "success_pct", "success_ci95", f"steps_to_{threshold:g}",
+            f"steps_to_{threshold:g}_ci95", "reached"]
+    return pd.DataFrame(rows, columns=cols).sort_values("t_guide").reset_index(drop=True)
+
+
+def window_markdown(summary: pd.DataFrame, threshold: float = 0.7) -> str:
+    key = f"steps_to_{threshold:g}"
+    lines = [f"| T_guide | seeds | final success % (mean ± 95 % CI) | steps to {threshold:g} (runs reaching it) |",
+             "|---|---|---|---|"]
+    for _, r in summary.iterrows():
+        to = "never" if math.isnan(r[key]) else _pm(r[key], r[key + "_ci95"], 0)
+        n = int(r["seeds"])
+        lines.append(f"| {int(r['t_guide'])} | {n} | {_pm(r['success_pct'], r['success_ci95'])} | "
+                     f"{to} ({int(r['reached'])}/{n}) |")
+    return "\n".join(lines)
+
+
+def plot_guidance_window(summary: pd.DataFrame, out: Path, threshold: float = 0.7,
+                         title: str | None = None) -> dict[str, Path]:
+    """Final success (left) and steps to the threshold (right, runs that reached it) against T_guide."""
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    fig, (a, b) = plt.subplots(1, 2, figsize=(8.0, 3.4))
+    x = summary["t_guide"].to_numpy()
+    a.errorbar(x, summary["success_pct"], yerr=summary["success_ci95"].fillna(0), marker="o", capsize=3)
+    a.set_xlabel("T_guide (env steps)")
+    a.set_ylabel("final success % (mean, 95 % CI)")
+    a.set_ylim(-2, 102)
+    key = f"steps_to_{threshold:g}"
+    b.errorbar(x, summary[key], yerr=summary[f"{key}_ci95"].fillna(0), marker="o", capsize=3)
+    for xi, yi, k, n in zip(x, summary[key], summary["reached"], summary["seeds"]):
+        b.annotate(f"{k}/{n}", (xi, 0 if np.isnan(yi) else yi), textcoords="offset points", xytext=(4, 4), fontsize=8)
+    b.set_xlabel("T_guide (env steps)")
+    b.set_ylabel(f"steps to {threshold:g} success (runs reaching it)")
+    for ax in (a, b):
+        ax.grid(alpha=0.3)
+    fig.suptitle(title or "Guidance window (T_guide = 0: SAC + shaping, no LLM)", fontsize=10)
+    fig.tight_layout()
+    return _save(fig, Path(out), "guidance_window")
+
+
+def _save(fig, out: Path, stem: str) -> dict[str, Path]:
+    import matplotlib.pyplot as plt
+
+    out.mkdir(parents=True, exist_ok=True)
+    paths = {"png": out / f"{stem}.png", "pdf": out / f"{stem}.pdf"}
+    fig.savefig(paths["png"], dpi=150, bbox_inches="tight")
+    fig.savefig(paths["pdf"], bbox_inches="tight")
+    plt.close(fig)
+    return paths
