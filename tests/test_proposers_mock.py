@@ -110,3 +110,17 @@ def test_non_llm_proposers_share_the_interface(abstraction):
     r1 = [RandomProposer(seed=3).propose(abstraction).primitive for _ in range(1)]
     r2 = [RandomProposer(seed=3).propose(abstraction).primitive for _ in range(1)]
     assert r1 == r2
+
+
+def test_embedded_threads_share_the_cpus_in_a_sweep(monkeypatch):
+    import os
+
+    from prompted_explore.guidance.embedded import CONCURRENT_JOBS_ENV, thread_share
+
+    monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {0, 1, 2, 3}, raising=False)
+    monkeypatch.delenv(CONCURRENT_JOBS_ENV, raising=False)
+    assert thread_share(2) == 2  # alone: as configured
+    monkeypatch.setenv(CONCURRENT_JOBS_ENV, "2")
+    assert thread_share(4) == 2  # two jobs on four CPUs: two each
+    monkeypatch.setenv(CONCURRENT_JOBS_ENV, "8")
+    assert thread_share(2) == 1  # never zero

@@ -124,7 +124,7 @@ def main(argv=None) -> int:
     ap.add_argument("--experiment", default="prompted-explore")
     ap.add_argument("--out", type=Path, default=Path("outputs/results"))
     args = ap.parse_args(argv)
-    t = table_one(load_runs(args.tracking_uri, args.experiment))
+    t = table_one(at_default_window(load_runs(args.tracking_uri, args.experiment)))
     write_table(t, args.out)
     print(to_markdown(t))
     return 0

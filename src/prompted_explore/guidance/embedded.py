@@ -16,6 +16,7 @@ vocabulary, so the default relies on the strict parser instead.
 from __future__ import annotations
 
 import atexit
+import os
 import threading
 import time
 from pathlib import Path
@@ -45,6 +46,22 @@ def flatten(messages: list[dict]) -> str:
     return "".join(m["content"] if m["role"] != "assistant" else m["content"] + "\n" for m in messages)
 
 
+CONCURRENT_JOBS_ENV = "PROMPTED_EXPLORE_CONCURRENT_JOBS"
+
+
+def thread_share(n_threads: int) -> int:
+    """Threads for this process's model: the configured count, capped at its share of the CPUs when
+    several jobs run at once (a sweep sets CONCURRENT_JOBS_ENV). llama.cpp's threads spin at every
+    barrier, so oversubscribed cores are ruinous: measured here, two embedded runs with 2 threads
+    each on 2 cores made ~8 proposals/min each against ~110/min for one run alone."""
+    try:
+        jobs = int(os.environ.get(CONCURRENT_JOBS_ENV, "1"))
+    except ValueError:
+        jobs = 1
+    cpus = len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else (os.cpu_count() or 1)
+    return max(1, min(n_threads, cpus // max(1, jobs)))
+
+
 def make_handler(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = True, seed: int = 0):
     """A litellm CustomLLM that runs the GGUF in-process (loaded on first use)."""
     litellm = import_litellm()
@@ -64,7 +81,7 @@ def make_handler(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = Tr
 
                 from prompted_explore.guidance.lookup_decoding import LookupGenerator
 
-                self._llm = Llama(model_path=str(model_path()), n_ctx=n_ctx, n_threads=n_threads, n_batch=512, seed=seed, verbose=False)
+                self._llm = Llama(model_path=str(model_path()), n_ctx=n_ctx, n_threads=thread_share(n_threads), n_batch=512, seed=seed, verbose=False)
                 self._lookup = LookupGenerator(self._llm)
             return self._llm
 

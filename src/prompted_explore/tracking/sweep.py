@@ -34,6 +34,11 @@ class MLflowSweepCallback(Callback):
             "sweep": "true", "sweep_params": str(dict(sweep))})
         self.parent_id = run.info.run_id
         os.environ[PARENT_ENV] = self.parent_id
+        n_jobs = OmegaConf.select(config, "hydra.launcher.n_jobs")
+        if isinstance(n_jobs, int) and n_jobs > 1:  # local parallel jobs share the CPUs (embedded LLM threads)
+            from prompted_explore.guidance.embedded import CONCURRENT_JOBS_ENV
+
+            os.environ[CONCURRENT_JOBS_ENV] = str(n_jobs)
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         if self.parent_id is None:
@@ -45,3 +50,6 @@ class MLflowSweepCallback(Callback):
         client = import_mlflow().tracking.MlflowClient(tracking_uri=OmegaConf.select(config, "logger.tracking_uri"))
         client.set_terminated(self.parent_id)
         os.environ.pop(PARENT_ENV, None)
+        from prompted_explore.guidance.embedded import CONCURRENT_JOBS_ENV
+
+        os.environ.pop(CONCURRENT_JOBS_ENV, None)
