@@ -8,7 +8,8 @@ Parts: ``table`` (the three Table I methods), ``ablation`` (heuristic / random p
 reward), ``window`` (llm_sac_shaping at the profile's other T_guide values; T_guide = 0 is the
 SAC + shaping run). A run is identified by its resolved config (the ``config_hash`` tag, see
 ``train.config_hash``): only runs without a FINISHED run of the same hash are launched, as one Hydra
-joblib multirun per (method, overrides), so a second invocation launches nothing. Written to
+joblib multirun per set of overrides (methods x seeds, ``--n-jobs`` at a time), so a second
+invocation launches nothing. Written to
 ``--out``: table1.{md,csv,tex}, time_to_success.{png,pdf}, guidance_window.{png,pdf} with
 window.{md,csv}, ablation.{md,csv,tex}, runs.csv (per-run summary exported from MLflow), summary.md
 and meta.json (command, commit, wall time, seeds, what was launched).
@@ -85,11 +86,16 @@ def missing_runs(tracking_uri: str, experiment: str, planned: dict[Job, str]) ->
 
 
 def launch(missing: list[Job], profile: dict, extra: list[str], tracking_uri: str, n_jobs: int) -> None:
-    groups: dict[tuple[str, tuple[str, ...]], list[int]] = {}
+    """One Hydra joblib multirun per set of extra overrides: methods x seeds run side by side,
+    ``n_jobs`` at a time (methods missing the same seeds share a multirun)."""
+    seeds_of: dict[tuple[tuple[str, ...], str], list[int]] = {}
     for method, seed, over in missing:
-        groups.setdefault((method, over), []).append(seed)
-    for (method, over), seeds in groups.items():
-        cmd = [sys.executable, "-m", "prompted_explore.train", "-m", f"experiment={method}",
+        seeds_of.setdefault((over, method), []).append(seed)
+    groups: dict[tuple[tuple[str, ...], tuple[int, ...]], list[str]] = {}
+    for (over, method), seeds in seeds_of.items():
+        groups.setdefault((over, tuple(sorted(seeds))), []).append(method)
+    for (over, seeds), methods in groups.items():
+        cmd = [sys.executable, "-m", "prompted_explore.train", "-m", f"experiment={','.join(methods)}",
                f"seed={','.join(map(str, seeds))}", f"budget={profile['budget']}", *over, "hydra/launcher=joblib",
                f"hydra.launcher.n_jobs={n_jobs}", f"logger.tracking_uri={tracking_uri}", "logger.progress_bar=false", *extra]
         print("launching:", " ".join(cmd[2:]), flush=True)

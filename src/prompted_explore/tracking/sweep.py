@@ -30,7 +30,9 @@ class MLflowSweepCallback(Callback):
         exp_id = prepare_store(uri, config.logger.experiment)
         client = mlflow.tracking.MlflowClient(tracking_uri=uri)
         sweep = OmegaConf.select(config, "hydra.sweeper.params") or {}
-        run = client.create_run(exp_id, run_name=f"sweep__{config.method}", tags={
+        task = [str(o) for o in (OmegaConf.select(config, "hydra.overrides.task") or [])]
+        swept = [o.split("=", 1)[1] for o in task if o.startswith("experiment=")]
+        run = client.create_run(exp_id, run_name=f"sweep__{swept[0] if swept else config.method}", tags={
             "sweep": "true", "sweep_params": str(dict(sweep))})
         self.parent_id = run.info.run_id
         os.environ[PARENT_ENV] = self.parent_id
