@@ -11,7 +11,7 @@ from pathlib import Path
 import pandas as pd
 
 from prompted_explore.analysis.curves import steps_to_threshold
-from prompted_explore.analysis.table import _pm, mean_ci
+from prompted_explore.analysis.table import _pm, mean_ci, write_formats
 
 # method -> (proposer, shaping) as the rows read
 ABLATION = {
@@ -60,9 +60,4 @@ def to_markdown(t: pd.DataFrame, threshold: float = 0.7) -> str:
 
 
 def write_ablation(t: pd.DataFrame, out: Path) -> dict[str, Path]:
-    out.mkdir(parents=True, exist_ok=True)
-    paths = {"md": out / "ablation.md", "csv": out / "ablation.csv", "tex": out / "ablation.tex"}
-    paths["md"].write_text(to_markdown(t) + "\n")
-    t.to_csv(paths["csv"], index=False)
-    paths["tex"].write_text(t.to_latex(index=False, float_format="%.2f", na_rep="--"))
-    return paths
+    return write_formats(t, out, "ablation", to_markdown(t))

@@ -108,14 +108,20 @@ def to_markdown(t: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
-def write_table(t: pd.DataFrame, out: Path) -> dict[str, Path]:
+def write_formats(t: pd.DataFrame, out: Path, stem: str, markdown: str, tex_columns: list[str] | None = None) -> dict[str, Path]:
+    """One table as <stem>.md (the given Markdown), <stem>.csv (every column) and <stem>.tex."""
     out.mkdir(parents=True, exist_ok=True)
-    paths = {"md": out / "table1.md", "csv": out / "table1.csv", "tex": out / "table1.tex"}
-    paths["md"].write_text(to_markdown(t) + "\n")
+    paths = {"md": out / f"{stem}.md", "csv": out / f"{stem}.csv", "tex": out / f"{stem}.tex"}
+    paths["md"].write_text(markdown + "\n")
     t.to_csv(paths["csv"], index=False)
-    cols = ["method", "seeds", "success_pct", "success_ci95", "paper_success_pct", "avg_steps", "avg_steps_ci95", "paper_avg_steps"]
-    paths["tex"].write_text(t[cols].to_latex(index=False, float_format="%.2f", na_rep="--"))
+    tex = t[tex_columns] if tex_columns else t
+    paths["tex"].write_text(tex.to_latex(index=False, float_format="%.2f", na_rep="--"))
     return paths
+
+
+def write_table(t: pd.DataFrame, out: Path) -> dict[str, Path]:
+    cols = ["method", "seeds", "success_pct", "success_ci95", "paper_success_pct", "avg_steps", "avg_steps_ci95", "paper_avg_steps"]
+    return write_formats(t, out, "table1", to_markdown(t), cols)
 
 
 def main(argv=None) -> int:
