@@ -6,6 +6,8 @@ Three settings, side by side in one process: SAC with guidance off; SAC with the
 inside the guidance window; SAC with the embedded LLM inside the window (eps = 1 -> 0 over the
 measured steps). Each measurement starts after learning_starts (updates are running) and is the
 median over repeats. One torch thread; no MLflow (its cost is measured separately in the README).
+``off-sb3-update`` is ``off`` with stable-baselines3's stock ``SAC.train`` and default Adam, for the
+side-by-side figure of what GuidedSAC's bit-identical update saves.
 """
 
 from __future__ import annotations
@@ -26,11 +28,11 @@ CONF = Path(__file__).resolve().parents[1] / "conf"
 
 def cfg_for(setting: str, steps: int, seed: int):
     register()
-    over = {"off": ["guidance=off"], "heuristic": ["proposer=heuristic"], "embedded": ["proposer=embedded"]}[setting]
+    over = {"off": ["guidance=off"], "off-sb3-update": ["guidance=off"], "heuristic": ["proposer=heuristic"], "embedded": ["proposer=embedded"]}[setting]
     with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
         cfg = compose("train", overrides=[*over, f"seed={seed}", "algo.learning_starts=200"])
     with open_dict(cfg):
-        cfg.guidance.t_guide = 0 if setting == "off" else 200 + steps
+        cfg.guidance.t_guide = 0 if setting.startswith("off") else 200 + steps
         cfg.paths.root = str(CONF.parent)
         cfg.paths.output_dir = f"/tmp/bench_train/{setting}"
     return cfg
@@ -45,6 +47,13 @@ def measure(setting: str, steps: int, seed: int) -> float:
     env = build_env(cfg, training=True)
     mixer, proposer = build_mixer(cfg, Path(cfg.paths.output_dir))
     model = build_model(cfg, env, mixer)
+    if setting == "off-sb3-update":
+        from stable_baselines3 import SAC
+
+        model.train = SAC.train.__get__(model)
+        for opt in (model.actor.optimizer, model.critic.optimizer, model.ent_coef_optimizer):
+            for group in opt.param_groups:
+                group["foreach"] = None  # torch's default: the per-tensor loop on CPU
     if proposer is not None and setting == "embedded":
         env.reset(seed=seed)
         proposer.propose(env.get_wrapper_attr("scene_abstraction")())  # load the model outside the timing
@@ -68,14 +77,18 @@ def main() -> None:
     ap = argparse.ArgumentParser()
     ap.add_argument("--steps", type=int, default=600)
     ap.add_argument("--repeats", type=int, default=3)
-    ap.add_argument("--settings", nargs="+", default=["off", "heuristic", "embedded"])
+    ap.add_argument("--settings", nargs="+", default=["off", "heuristic", "embedded"],
+                    choices=["off", "off-sb3-update", "heuristic", "embedded"])
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
     result = {}
     print(f"| setting | env steps/s (median of {args.repeats}) | runs |")
     print("|---|---|---|")
-    for setting in args.settings:
-        rates = [measure(setting, args.steps, seed) for seed in range(args.repeats)]
+    runs: dict[str, list[float]] = {s: [] for s in args.settings}
+    for seed in range(args.repeats):  # settings interleaved, so a slow spell of the machine hits all of them
+        for setting in args.settings:
+            runs[setting].append(measure(setting, args.steps, seed))
+    for setting, rates in runs.items():
         result[setting] = {"steps_per_s": statistics.median(rates), "runs": rates}
         print(f"| SAC, {setting} | {statistics.median(rates):.1f} | {', '.join(f'{r:.1f}' for r in rates)} |")
     if args.json:
