@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import json
 import statistics
+import tempfile
 import time
 from pathlib import Path
 
@@ -34,7 +35,9 @@ def cfg_for(setting: str, steps: int, seed: int):
     with open_dict(cfg):
         cfg.guidance.t_guide = 0 if setting.startswith("off") else 200 + steps
         cfg.paths.root = str(CONF.parent)
-        cfg.paths.output_dir = f"/tmp/bench_train/{setting}"
+        # a fresh folder, so the proposal cache starts empty: no answers from an earlier invocation
+        cfg.paths.output_dir = tempfile.mkdtemp(prefix=f"bench_train_{setting}_")
+        cfg.paths.proposal_cache = None
     return cfg
 
 

@@ -164,3 +164,15 @@ def test_reproduce_plans_every_part():
     assert ("llm_sac_shaping", 4, ("guidance.t_guide=10000",)) in jobs["window"]
     distinct = {j for js in jobs.values() for j in js}
     assert len(distinct) == 15 + 4 * 5 + 3 * 5  # shared runs are planned once
+
+
+def test_the_gate_is_launched_after_the_run_whose_llm_answers_it_reuses(monkeypatch):
+    from prompted_explore.analysis import reproduce
+
+    assert reproduce.launch_order(["llm_sac_ppo_gate", "sac_shaping"]) == ["llm_sac_ppo_gate", "sac_shaping"]
+    commands = []
+    monkeypatch.setattr(reproduce.subprocess, "run", lambda cmd, **kw: commands.append(cmd))
+    missing = [(m, s, ()) for m in ("llm_sac_shaping", "llm_sac_ppo_gate", "sac_shaping") for s in (1, 2)]
+    reproduce.launch(missing, reproduce.PROFILES["paper"], [], "sqlite:///x.db", 2)
+    assert len(commands) == 1
+    assert "experiment=llm_sac_shaping,sac_shaping,llm_sac_ppo_gate" in commands[0] and "seed=1,2" in commands[0]

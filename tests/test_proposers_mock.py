@@ -124,3 +124,30 @@ def test_embedded_threads_share_the_cpus_in_a_sweep(monkeypatch):
     assert thread_share(4) == 2  # two jobs on four CPUs: two each
     monkeypatch.setenv(CONCURRENT_JOBS_ENV, "8")
     assert thread_share(2) == 1  # never zero
+
+
+def test_a_shared_cache_serves_later_runs_but_never_another_seeds_draw(tmp_path, key, abstraction):
+    shared = tmp_path / "shared.sqlite"
+    first = _proposer(tmp_path, GOOD, cache=ProposalCache(shared), cache_scope={"seed": 1})
+    assert not first.propose(abstraction).cache_hit and first.calls == 1
+    same_seed = _proposer(tmp_path, "not used", cache=ProposalCache(shared), cache_scope={"seed": 1})
+    hit = same_seed.propose(abstraction)
+    assert hit.cache_hit and hit.valid and same_seed.calls == 0
+    other_seed = _proposer(tmp_path, GOOD, cache=ProposalCache(shared), cache_scope={"seed": 2})
+    assert not other_seed.propose(abstraction).cache_hit and other_seed.calls == 1
+
+
+def test_factory_scopes_the_cache_key_and_places_the_cache(tmp_path):
+    from prompted_explore.guidance.factory import build_proposer, load_proposer_config
+
+    cfg = load_proposer_config("openai_compatible")
+    cfg.update(api_base="http://127.0.0.1:9/v1", api_key_env=None)
+    greedy = build_proposer({**cfg, "temperature": 0.0}, tmp_path / "run", seed=4, cache_path=tmp_path / "shared.sqlite")
+    sampled = build_proposer({**cfg, "temperature": 0.7}, tmp_path / "run", seed=4)
+    assert greedy.cache.path == tmp_path / "shared.sqlite" and greedy.cache_scope == {}
+    assert sampled.cache.path == tmp_path / "run" / "proposal_cache.sqlite" and sampled.cache_scope == {"seed": 4}
+    embedded = build_proposer(load_proposer_config("embedded"), tmp_path / "emb")
+    name, size = embedded.cache_scope["weights"].rsplit(":", 1)
+    assert name.endswith(".gguf") and int(size) > 100_000_000  # the weights file names the embedded model
+    for prop in (greedy, sampled, embedded):
+        prop.close()

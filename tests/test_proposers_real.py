@@ -39,6 +39,19 @@ def test_embedded_end_to_end(embedded, scenes):
     assert high.tokens_in > 100 and high.tokens_out > 10 and high.cost_usd == 0.0
 
 
+def test_embedded_answers_are_shared_through_a_project_cache(scenes, tmp_path):
+    """Two runs of the same seed ask the same question: the second is served from the shared cache."""
+    cfg, shared = load_proposer_config("embedded"), tmp_path / "shared.sqlite"
+    first = build_proposer(cfg, tmp_path / "run_a", cache_path=shared)
+    a = first.propose(scenes["high"])
+    first.close()
+    second = build_proposer(cfg, tmp_path / "run_b", cache_path=shared)
+    b = second.propose(scenes["high"])
+    second.close()
+    assert not a.cache_hit and b.cache_hit and b.raw == a.raw and b.primitive == a.primitive
+    assert second.calls == 0 and not (tmp_path / "run_b" / "proposal_cache.sqlite").exists()
+
+
 def test_embedded_schema_constrained_decoding(scenes):
     from prompted_explore.guidance import embedded as emb
 
@@ -118,3 +131,16 @@ def test_unreachable_server_is_no_proposal(scenes, tmp_path):
     p = prop.propose(scenes["low"])
     assert not p.valid and p.reason.startswith("backend:")
     assert prop.failures == 1
+
+
+def test_embedded_model_keeps_to_its_share_of_the_cpus(monkeypatch):
+    """Prompt evaluation (n_threads_batch) as well as generation: both capped when a sweep runs jobs in parallel."""
+    from prompted_explore.guidance.embedded import CONCURRENT_JOBS_ENV, make_handler, thread_share
+
+    monkeypatch.setenv(CONCURRENT_JOBS_ENV, "64")
+    handler = make_handler(n_threads=2)
+    llm = handler._model()
+    assert thread_share(2) == 1
+    assert llm.n_threads == 1 and llm.n_threads_batch == 1
+    assert llm.context_params.n_threads == 1 and llm.context_params.n_threads_batch == 1
+    llm.close()

@@ -93,6 +93,7 @@ class LoggerConf:
 class PathsConf:
     root: str = MISSING
     output_dir: str = MISSING
+    proposal_cache: Optional[str] = None  # shared SQLite proposal cache; None: one per run
 
 
 @dataclass

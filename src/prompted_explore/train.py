@@ -46,7 +46,8 @@ def build_mixer(cfg: DictConfig, output_dir: Path):
     from prompted_explore.guidance.mixer import EpsilonGreedyMixer
     from prompted_explore.guidance.schedule import EpsilonSchedule
 
-    proposer = build_proposer(OmegaConf.to_container(cfg.proposer, resolve=True), output_dir, seed=cfg.seed)
+    proposer = build_proposer(OmegaConf.to_container(cfg.proposer, resolve=True), output_dir, seed=cfg.seed,
+                              cache_path=cfg.paths.get("proposal_cache"))
     schedule = EpsilonSchedule(cfg.guidance.t_guide, cfg.guidance.eps0, cfg.guidance.schedule)
     return EpsilonGreedyMixer(proposer, schedule, seed=cfg.seed + 17), proposer
 

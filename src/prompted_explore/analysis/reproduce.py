@@ -85,6 +85,18 @@ def missing_runs(tracking_uri: str, experiment: str, planned: dict[Job, str]) ->
     return [job for job, h in planned.items() if h not in have]
 
 
+# The gate's SAC phase asks the LLM exactly what llm_sac_shaping of the same seed asks (same seed, env,
+# proposer and schedule; checked on the paper profile's seed 0: 2,519 of 2,519 prompts and answers
+# identical), so it is launched after it and its window is served from the shared proposal cache
+# (paths.proposal_cache). Hydra's sweeper varies the first override slowest: experiment order is run order.
+LAUNCH_AFTER = {"llm_sac_ppo_gate": "llm_sac_shaping"}
+
+
+def launch_order(methods: list[str]) -> list[str]:
+    """Methods in run order: a method after the one whose LLM answers it reuses, otherwise as given."""
+    return sorted(methods, key=lambda m: LAUNCH_AFTER.get(m) in methods)
+
+
 def launch(missing: list[Job], profile: dict, extra: list[str], tracking_uri: str, n_jobs: int) -> None:
     """One Hydra joblib multirun per set of extra overrides: methods x seeds run side by side,
     ``n_jobs`` at a time (methods missing the same seeds share a multirun)."""
@@ -95,7 +107,7 @@ def launch(missing: list[Job], profile: dict, extra: list[str], tracking_uri: st
     for (over, method), seeds in seeds_of.items():
         groups.setdefault((over, tuple(sorted(seeds))), []).append(method)
     for (over, seeds), methods in groups.items():
-        cmd = [sys.executable, "-m", "prompted_explore.train", "-m", f"experiment={','.join(methods)}",
+        cmd = [sys.executable, "-m", "prompted_explore.train", "-m", f"experiment={','.join(launch_order(methods))}",
                f"seed={','.join(map(str, seeds))}", f"budget={profile['budget']}", *over, "hydra/launcher=joblib",
                f"hydra.launcher.n_jobs={n_jobs}", f"logger.tracking_uri={tracking_uri}", "logger.progress_bar=false", *extra]
         print("launching:", " ".join(cmd[2:]), flush=True)

@@ -81,7 +81,12 @@ def make_handler(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = Tr
 
                 from prompted_explore.guidance.lookup_decoding import LookupGenerator
 
-                self._llm = Llama(model_path=str(model_path()), n_ctx=n_ctx, n_threads=thread_share(n_threads), n_batch=512, seed=seed, verbose=False)
+                threads = thread_share(n_threads)
+                # n_threads_batch too: llama-cpp-python defaults it to every CPU, and prompt evaluation and
+                # our drafted batches run on it (measured: two sweep jobs left at the default made ~4
+                # proposals/min each, their OpenMP threads spinning on each other's cores)
+                self._llm = Llama(model_path=str(model_path()), n_ctx=n_ctx, n_threads=threads, n_threads_batch=threads,
+                                  n_batch=512, seed=seed, verbose=False)
                 self._lookup = LookupGenerator(self._llm)
             return self._llm
 

@@ -13,7 +13,9 @@ LLM_KEYS = {
 }
 
 
-def build_proposer(cfg: dict, output_dir: str | Path | None = None, seed: int = 0, validator: Validator | None = None) -> BaseProposer:
+def build_proposer(cfg: dict, output_dir: str | Path | None = None, seed: int = 0, validator: Validator | None = None,
+                   cache_path: str | Path | None = None) -> BaseProposer:
+    """``cache_path``: a proposal cache shared with other runs; None keeps one in ``output_dir``."""
     cfg = dict(cfg)
     kind = cfg.get("kind")
     out = Path(output_dir) if output_dir else None
@@ -33,8 +35,16 @@ def build_proposer(cfg: dict, output_dir: str | Path | None = None, seed: int = 
     from prompted_explore.guidance.prompt import PromptTemplate
 
     model = cfg["model"]
+    temperature = float(cfg.get("temperature", 0.0))
+    # What identifies an answer beyond model name, prompt and sampling: a sampled (T > 0) answer belongs
+    # to its run's seed, so a shared cache never hands one seed's draw to another; the embedded model
+    # is named by its weights file.
+    scope: dict = {"seed": seed} if temperature > 0 else {}
     if model.startswith("embedded/"):
         from prompted_explore.guidance import embedded
+
+        weights = embedded.model_path()
+        scope["weights"] = f"{weights.name}:{weights.stat().st_size}"
 
         emb = cfg.get("embedded") or {}
         embedded.register(
@@ -45,19 +55,22 @@ def build_proposer(cfg: dict, output_dir: str | Path | None = None, seed: int = 
         model=model,
         api_base=cfg.get("api_base"),
         api_key_env=cfg.get("api_key_env"),
-        temperature=float(cfg.get("temperature", 0.0)),
+        temperature=temperature,
         max_tokens=int(cfg.get("max_tokens", 64)),
         timeout_s=float(cfg.get("timeout_s", 30)),
         num_retries=int(cfg.get("num_retries", 2)),
         response_format=cfg.get("response_format"),
         stop=list(cfg["stop"]) if cfg.get("stop") else None,
     )
-    cache = ProposalCache(out / "proposal_cache.sqlite") if (out and cfg.get("cache", True)) else None
+    cache = None
+    if cfg.get("cache", True) and (cache_path or out):
+        cache = ProposalCache(cache_path or out / "proposal_cache.sqlite")
     return LLMProposer(
         backend,
         PromptTemplate.load(cfg.get("prompt", "compact_v1")),
         validator=validator,
         cache=cache,
+        cache_scope=scope,
         log_path=log_path,
         max_calls=cfg.get("max_calls"),
         max_cost_usd=cfg.get("max_cost_usd"),

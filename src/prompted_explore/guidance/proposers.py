@@ -112,6 +112,7 @@ class LLMProposer(BaseProposer):
         template: PromptTemplate,
         validator: Validator | None = None,
         cache: ProposalCache | None = None,
+        cache_scope: dict | None = None,
         log_path=None,
         max_calls: int | None = None,
         max_cost_usd: float | None = None,
@@ -121,6 +122,7 @@ class LLMProposer(BaseProposer):
         self.backend = backend
         self.template = template
         self.cache = cache
+        self.cache_scope = dict(cache_scope or {})
         self.max_calls = max_calls
         self.max_cost_usd = max_cost_usd
         self.calls = 0
@@ -139,7 +141,7 @@ class LLMProposer(BaseProposer):
     def propose(self, abstraction: dict) -> Proposal:
         messages = self.template.messages(abstraction)
         phash = prompt_hash(messages)
-        key = cache_key(self.backend.model, messages, {**self.backend.sampling(), "template": self.template.id})
+        key = cache_key(self.backend.model, messages, {**self.backend.sampling(), "template": self.template.id, **self.cache_scope})
         hit = self.cache.get(key) if self.cache is not None else None
         if hit is not None:
             text, t_in, t_out, cost, latency = hit["text"], hit["tokens_in"], hit["tokens_out"], 0.0, 0.0
