@@ -62,6 +62,27 @@ def test_table_from_store(store, tmp_path):
     assert "\\begin{tabular}" in Path(paths["tex"]).read_text()
 
 
+def test_a_cell_on_fewer_seeds_says_so(tmp_path):
+    import mlflow
+
+    uri = f"sqlite:///{tmp_path}/mlflow.db"
+    client = mlflow.tracking.MlflowClient(tracking_uri=uri)
+    exp = client.create_experiment("prompted-explore")
+    for seed, (succ, steps) in enumerate([(0.0, None), (0.2, 2.0)]):  # seed 0: no success, so no avg steps
+        run = client.create_run(exp, tags={"method": "llm_sac_ppo_gate", "seed": str(seed)})
+        client.log_metric(run.info.run_id, "final/success_rate", succ)
+        if steps is not None:
+            client.log_metric(run.info.run_id, "final/avg_steps", steps)
+        client.set_terminated(run.info.run_id)
+    t = table_one(load_runs(uri)).set_index("key")
+    gate = t.loc["llm_sac_ppo_gate"]
+    assert gate["seeds"] == 2 and gate["avg_steps_seeds"] == 1 and gate["avg_steps"] == pytest.approx(2.0)
+    assert gate["success_pct"] == pytest.approx(10.0)
+    md = Path(write_table(t.reset_index(), tmp_path / "out")["md"]).read_text()
+    assert "| 2.00 (1 of 2 seeds) |" in md
+    assert "seeds)" not in md.split("LLM+SAC + reward shaping")[1].splitlines()[0]  # full cells carry no note
+
+
 def test_paper_reference_matches_shared_copy():
     shared = Path(__file__).resolve().parents[2] / "shared" / "paper" / "reference.yaml"
     if not shared.exists():

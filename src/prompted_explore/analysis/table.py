@@ -72,9 +72,10 @@ def table_one(runs: pd.DataFrame, methods: dict = TABLE_I) -> pd.DataFrame:
     for method, label in methods.items():
         sub = runs[runs["tags.method"] == method] if not runs.empty else runs
         s_mean, s_ci, n = mean_ci((sub["metrics.final/success_rate"] * 100).tolist() if n_col(sub, "metrics.final/success_rate") else [])
-        a_mean, a_ci, _ = mean_ci(sub["metrics.final/avg_steps"].tolist() if n_col(sub, "metrics.final/avg_steps") else [])
+        # a seed with no successful episode has no average: this cell may stand on fewer seeds
+        a_mean, a_ci, n_a = mean_ci(sub["metrics.final/avg_steps"].tolist() if n_col(sub, "metrics.final/avg_steps") else [])
         row = {"method": label, "key": method, "seeds": n, "success_pct": s_mean, "success_ci95": s_ci,
-               "avg_steps": a_mean, "avg_steps_ci95": a_ci,
+               "avg_steps": a_mean, "avg_steps_ci95": a_ci, "avg_steps_seeds": n_a,
                "paper_success_pct": ref.get(label, {}).get("success_rate_pct", float("nan")),
                "paper_avg_steps": ref.get(label, {}).get("avg_steps", float("nan"))}
         for level in LEVELS:
@@ -96,13 +97,18 @@ def _pm(m: float, c: float, digits: int = 1) -> str:
     return f"{m:.{digits}f}" if math.isnan(c) else f"{m:.{digits}f} ± {c:.{digits}f}"
 
 
+def _fewer(n_cell: int, n_seeds: int) -> str:
+    """Say so when a cell stands on fewer seeds than its row (seeds without a success have no avg steps)."""
+    return f" ({int(n_cell)} of {int(n_seeds)} seeds)" if 0 < int(n_cell) < int(n_seeds) else ""
+
+
 def to_markdown(t: pd.DataFrame) -> str:
     lines = ["| method | seeds | success % (ours, mean ± 95 % CI) | success % (paper) | avg steps (ours) | avg steps (paper) "
              "| low | medium | high |", "|---|---|---|---|---|---|---|---|---|"]
     for _, r in t.iterrows():
         lines.append(
             f"| {r['method']} | {r['seeds']} | {_pm(r['success_pct'], r['success_ci95'])} | {r['paper_success_pct']:.1f} "
-            f"| {_pm(r['avg_steps'], r['avg_steps_ci95'], 2)} | {r['paper_avg_steps']:.2f} | "
+            f"| {_pm(r['avg_steps'], r['avg_steps_ci95'], 2)}{_fewer(r['avg_steps_seeds'], r['seeds'])} | {r['paper_avg_steps']:.2f} | "
             + " | ".join(_pm(r[f"success_pct/{lv}"], r[f"success_ci95/{lv}"]) for lv in LEVELS) + " |"
         )
     return "\n".join(lines)
@@ -120,7 +126,8 @@ def write_formats(t: pd.DataFrame, out: Path, stem: str, markdown: str, tex_colu
 
 
 def write_table(t: pd.DataFrame, out: Path) -> dict[str, Path]:
-    cols = ["method", "seeds", "success_pct", "success_ci95", "paper_success_pct", "avg_steps", "avg_steps_ci95", "paper_avg_steps"]
+    cols = ["method", "seeds", "success_pct", "success_ci95", "paper_success_pct", "avg_steps", "avg_steps_ci95",
+            "avg_steps_seeds", "paper_avg_steps"]
     return write_formats(t, out, "table1", to_markdown(t), cols)
 
 
