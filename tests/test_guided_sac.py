@@ -60,3 +60,13 @@ def test_polyak_update_matches_the_two_op_rule():
     assert all(th.allclose(t, e, atol=0, rtol=1e-6) for t, e in zip(targets, expected))
     with pytest.raises(ValueError, match="target parameters"):
         polyak_update_(params, targets[:1], 0.005)
+
+
+def test_frozen_restores_trainability_after_an_error():
+    from prompted_explore.agents.guided_sac import frozen
+
+    params = [th.zeros(2, requires_grad=True), th.zeros(3, requires_grad=True)]
+    with pytest.raises(RuntimeError, match="boom"), frozen(params):
+        assert not any(p.requires_grad for p in params)
+        raise RuntimeError("boom")
+    assert all(p.requires_grad for p in params)

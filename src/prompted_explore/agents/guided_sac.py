@@ -15,6 +15,8 @@ parameters after every update are bit-identical to SB3's defaults (tested).
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Iterator
+from contextlib import contextmanager
 
 import numpy as np
 import torch as th
@@ -82,9 +84,7 @@ class GuidedSAC(SAC):
                 ent_coef = self.ent_coef_tensor
             ent_coefs.append(ent_coef.item())
             if ent_coef_loss is not None and self.ent_coef_optimizer is not None:
-                self.ent_coef_optimizer.zero_grad()
-                ent_coef_loss.backward()
-                self.ent_coef_optimizer.step()
+                _descend(self.ent_coef_optimizer, ent_coef_loss)
 
             # critic: soft Bellman target from the target critics
             with th.no_grad():
@@ -96,22 +96,15 @@ class GuidedSAC(SAC):
             current_q_values = self.critic(replay_data.observations, replay_data.actions)
             critic_loss = 0.5 * sum(F.mse_loss(current_q, target_q_values) for current_q in current_q_values)
             critic_losses.append(critic_loss.item())
-            self.critic.optimizer.zero_grad()
-            critic_loss.backward()
-            self.critic.optimizer.step()
+            _descend(self.critic.optimizer, critic_loss)
 
             # actor: gradients flow through the critic to the actions, not into the critic's weights
-            for param in critic_params:
-                param.requires_grad_(False)
-            q_values_pi = th.cat(self.critic(replay_data.observations, actions_pi), dim=1)
-            min_qf_pi, _ = th.min(q_values_pi, dim=1, keepdim=True)
-            actor_loss = (ent_coef * log_prob - min_qf_pi).mean()
-            actor_losses.append(actor_loss.item())
-            self.actor.optimizer.zero_grad()
-            actor_loss.backward()
-            self.actor.optimizer.step()
-            for param in critic_params:
-                param.requires_grad_(True)
+            with frozen(critic_params):
+                q_values_pi = th.cat(self.critic(replay_data.observations, actions_pi), dim=1)
+                min_qf_pi, _ = th.min(q_values_pi, dim=1, keepdim=True)
+                actor_loss = (ent_coef * log_prob - min_qf_pi).mean()
+                actor_losses.append(actor_loss.item())
+                _descend(self.actor.optimizer, actor_loss)
 
             if gradient_step % self.target_update_interval == 0:
                 polyak_update_(critic_params, critic_target_params, self.tau)
@@ -124,6 +117,24 @@ class GuidedSAC(SAC):
         self.logger.record("train/critic_loss", np.mean(critic_losses))
         if len(ent_coef_losses) > 0:
             self.logger.record("train/ent_coef_loss", np.mean(ent_coef_losses))
+
+
+def _descend(optimizer: th.optim.Optimizer, loss: th.Tensor) -> None:
+    optimizer.zero_grad()
+    loss.backward()
+    optimizer.step()
+
+
+@contextmanager
+def frozen(params: list[th.Tensor]) -> Iterator[None]:
+    """No gradients into ``params`` inside the block; trainable again afterwards, even after an error."""
+    for param in params:
+        param.requires_grad_(False)
+    try:
+        yield
+    finally:
+        for param in params:
+            param.requires_grad_(True)
 
 
 def polyak_update_(params: list[th.Tensor], target_params: list[th.Tensor], tau: float) -> None:
