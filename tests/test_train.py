@@ -168,7 +168,9 @@ def _kill_and_resume(tmp_path, overrides, killed_when, total):
         time.sleep(0.2)
     os.kill(proc.pid, signal.SIGKILL)
     proc.wait()
-    killed = json.loads(state.read_text())
+    from prompted_explore.agents.checkpoint import read_checkpoint
+
+    killed = read_checkpoint(state.parent)  # (repairs a kill between its renames, as resume does)
     done = subprocess.run([*args, "resume=true"], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr[-3000:]
     client = mlflow.tracking.MlflowClient(tracking_uri=uri)

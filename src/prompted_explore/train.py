@@ -169,7 +169,13 @@ def train_gate(cfg: DictConfig, low_level, mixer, eval_env, steps: int, offset: 
 
 def train(cfg: DictConfig) -> dict:
     from prompted_explore.agents.callbacks import TrainingCallback
-    from prompted_explore.agents.checkpoint import CheckpointCallback, read_checkpoint, restore, write_checkpoint
+    from prompted_explore.agents.checkpoint import (
+        CheckpointCallback,
+        read_checkpoint,
+        replay_metrics,
+        restore,
+        write_checkpoint,
+    )
     from prompted_explore.agents.guided_sac import GuidedSAC
     from prompted_explore.envs.rendering import record_episode
     from prompted_explore.envs.scene import load_scene_dir
@@ -209,6 +215,8 @@ def train(cfg: DictConfig) -> dict:
             overrides = out / ".hydra" / "overrides.yaml"  # the command line that made this run
             if overrides.exists():
                 mlflow.log_artifact(str(overrides))
+        else:
+            replay_metrics(ckpt_dir)
         eval_env = build_env(cfg, training=False)
         mixer, proposer = build_mixer(cfg, out)
         env = None
@@ -240,12 +248,13 @@ def train(cfg: DictConfig) -> dict:
             sources = dict(low_level.action_sources)
             history += cb.history
             low_level.save(out / ("low_level.zip" if cfg.gate.enabled else "model.zip"))
+            metrics = BUFFER.take()
             if cfg.gate.enabled and every > 0:  # the phase boundary: a kill from here on resumes in the gate
                 write_checkpoint(ckpt_dir, None, run.info.run_id, low_steps, 0,
                                  {"reached": {str(k): v for k, v in reached.items()}, "history": [], "recent": []}, mixer,
                                  {"phase": "gate", "gate_env": {"lambda": cfg.gate.lambda_init, "t": low_steps, "sources": {}},
-                                  "low_steps": low_steps, "sac_sources": sources, "sac_history": history})
-            BUFFER.commit()
+                                  "low_steps": low_steps, "sac_sources": sources, "sac_history": history}, metrics)
+            BUFFER.write(metrics)
         if cfg.gate.enabled:
             if gate_phase and not cfg.gate.low_level:
                 sources, history = dict(state["sac_sources"]), list(state["sac_history"])

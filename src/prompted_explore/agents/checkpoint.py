@@ -1,6 +1,6 @@
 """Checkpoints of a run (model, replay buffer for SAC, guidance schedule/mixer and RNG state, callback
-state, MLflow run id), written atomically every N env steps; metrics are committed to MLflow only
-after the checkpoint that covers them is on disk (see tracking.metric_buffer)."""
+state, MLflow run id, and the interval's metrics), written atomically every N env steps; the metrics
+go to MLflow only after the checkpoint that carries them is on disk (see tracking.metric_buffer)."""
 
 from __future__ import annotations
 
@@ -19,6 +19,7 @@ from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 from prompted_explore.tracking.metric_buffer import BUFFER
 
 STATE = "state.json"
+METRICS = "metrics.json"  # the interval's metrics, replayed on resume if MLflow lacks them
 
 
 def rng_state() -> dict:
@@ -54,18 +55,20 @@ class CheckpointCallback(BaseCallback):
 
     def _on_step(self) -> bool:
         if self.every > 0 and (self.step_offset + self.num_timesteps) % self.every == 0:
-            self.save()
-            BUFFER.commit()  # only now: a kill before this loses the interval, never duplicates it
+            metrics = BUFFER.take()
+            self.save(metrics)
+            BUFFER.write(metrics)  # only now; a kill in between is repaired on resume (replay_metrics)
         return True
 
-    def save(self) -> None:
+    def save(self, metrics: list | None = None) -> None:
         write_checkpoint(self.dir, self.model, self.run_id, self.step_offset + self.num_timesteps, self.num_timesteps,
-                         self.training_cb.state(), self.mixer, self.extra() if self.extra else {})
+                         self.training_cb.state(), self.mixer, self.extra() if self.extra else {}, metrics)
 
 
 def write_checkpoint(directory: Path, model, run_id: str, env_steps: int, phase_steps: int, callback_state: dict,
-                     mixer=None, extra: dict | None = None) -> None:
-    """Atomically replace ``directory`` with a checkpoint. ``model`` may be None (a phase boundary)."""
+                     mixer=None, extra: dict | None = None, metrics: list | None = None) -> None:
+    """Atomically replace ``directory`` with a checkpoint. ``model`` may be None (a phase boundary);
+    ``metrics`` are the (key, value, step) triples logged since the previous checkpoint."""
     directory = Path(directory)
     tmp = directory.with_name(directory.name + ".tmp")
     shutil.rmtree(tmp, ignore_errors=True)
@@ -76,6 +79,7 @@ def write_checkpoint(directory: Path, model, run_id: str, env_steps: int, phase_
             model.save_replay_buffer(tmp / "replay.pkl")
     with (tmp / "rng.pkl").open("wb") as f:
         pickle.dump({"rng": rng_state(), "mixer": mixer.state() if mixer else None}, f)
+    (tmp / METRICS).write_text(json.dumps(list(metrics or [])))
     (tmp / STATE).write_text(json.dumps({
         "num_timesteps": env_steps, "phase_timesteps": phase_steps, "run_id": run_id, "callback": callback_state,
         "phase": "sac", **(extra or {}),
@@ -89,10 +93,23 @@ def write_checkpoint(directory: Path, model, run_id: str, env_steps: int, phase_
 
 
 def read_checkpoint(directory: Path) -> dict | None:
-    path = Path(directory) / STATE
+    directory = Path(directory)
+    old = directory.with_name(directory.name + ".old")
+    if not directory.exists() and old.exists():  # killed between write_checkpoint's two renames
+        old.rename(directory)  # the previous checkpoint; its successor's interval is regenerated
+    path = directory / STATE
     if not path.exists():
         return None
     return json.loads(path.read_text())
+
+
+def replay_metrics(directory: Path) -> int:
+    """On resume, in the continued MLflow run: write the checkpoint's interval metrics that MLflow
+    lacks (the run was killed between the checkpoint and its MLflow write); returns how many."""
+    path = Path(directory) / METRICS
+    if not path.exists():
+        return 0
+    return BUFFER.write_missing([tuple(m) for m in json.loads(path.read_text())])
 
 
 def restore_run_state(directory: Path, mixer, training_cb) -> dict:

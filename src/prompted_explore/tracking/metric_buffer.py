@@ -1,8 +1,10 @@
 """Metrics are buffered and written to MLflow in batches at commit points.
 
-With checkpointing on, the commit point is right after a checkpoint is on disk: a run killed with
--9 loses at most the metrics of one interval, and a resumed run regenerates them, so no metric is
-ever logged twice. Without checkpointing every ``log`` call commits at once (still one batch).
+With checkpointing on, the commit point is a checkpoint: the interval's metrics are written into the
+checkpoint first (a write-ahead log), then to MLflow. A run killed with -9 before the checkpoint is on
+disk regenerates the interval when it resumes; one killed after it finds the interval in the
+checkpoint and writes what MLflow does not have yet (``write_missing``). So no metric is lost and none
+is logged twice. Without checkpointing every ``log`` call commits at once (still one batch).
 """
 
 from __future__ import annotations
@@ -24,11 +26,19 @@ class MetricBuffer:
         if self.autocommit:
             self.commit()
 
-    def commit(self) -> None:
-        from mlflow.entities import Metric
-
+    def take(self) -> list[tuple[str, float, int]]:
+        """The metrics logged since the last take/commit, removed from the buffer."""
         with self._lock:
             pending, self._pending = self._pending, []
+        return pending
+
+    def commit(self) -> None:
+        self.write(self.take())
+
+    def write(self, pending: list[tuple[str, float, int]]) -> None:
+        """Write (key, value, step) triples to the active MLflow run in batches."""
+        from mlflow.entities import Metric
+
         if not pending:
             return
         mlflow = import_mlflow()
@@ -42,6 +52,22 @@ class MetricBuffer:
         client = mlflow.tracking.MlflowClient()
         for i in range(0, len(batch), 1000):  # MLflow's batch limit
             client.log_batch(run.info.run_id, metrics=batch[i : i + 1000])
+
+    def write_missing(self, pending: list[tuple[str, float, int]]) -> int:
+        """Write those of ``pending`` whose (key, step) the active run does not have; returns how many.
+
+        Used on resume with the metrics a checkpoint carries: the kill may have come before, during
+        or after their MLflow write.
+        """
+        mlflow = import_mlflow()
+        run = mlflow.active_run()
+        if run is None or not pending:
+            return 0
+        client = mlflow.tracking.MlflowClient()
+        logged = {k: {m.step for m in client.get_metric_history(run.info.run_id, k)} for k in {k for k, _, _ in pending}}
+        missing = [(k, float(v), int(s)) for k, v, s in pending if int(s) not in logged[k]]
+        self.write(missing)
+        return len(missing)
 
     def drop(self) -> None:
         with self._lock:

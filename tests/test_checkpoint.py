@@ -1,0 +1,86 @@
+"""Checkpoints as the commit point of metrics: a kill anywhere around a checkpoint loses no metric
+and logs none twice (the end-to-end SIGKILL tests are in test_train.py; these hit the exact windows)."""
+
+from __future__ import annotations
+
+import json
+
+import pytest
+
+
+@pytest.fixture()
+def active_run(tmp_path):
+    import mlflow
+
+    from prompted_explore.tracking.metric_buffer import BUFFER
+
+    mlflow.set_tracking_uri(f"sqlite:///{tmp_path}/mlflow.db")
+    mlflow.set_experiment("checkpoint-test")
+    BUFFER.drop()
+    autocommit, BUFFER.autocommit = BUFFER.autocommit, False  # as in a run that checkpoints
+    with mlflow.start_run() as run:
+        yield run
+    BUFFER.drop()
+    BUFFER.autocommit = autocommit
+    mlflow.set_tracking_uri(None)
+
+
+def _steps(run, key):
+    import mlflow
+
+    return sorted(m.step for m in mlflow.tracking.MlflowClient().get_metric_history(run.info.run_id, key))
+
+
+def _checkpoint_with_interval(tmp_path, run, steps):
+    from prompted_explore.agents.checkpoint import write_checkpoint
+    from prompted_explore.tracking.metric_buffer import BUFFER
+
+    for s in steps:
+        BUFFER.log({"eval/success_rate": s / 1000, "train/epsilon": 1 - s / 1000}, s)
+    metrics = BUFFER.take()
+    write_checkpoint(tmp_path / "checkpoint", None, run.info.run_id, steps[-1], steps[-1], {}, None, {}, metrics)
+    return metrics
+
+
+def test_a_kill_after_the_checkpoint_but_before_its_mlflow_write_is_repaired_on_resume(tmp_path, active_run):
+    from prompted_explore.agents.checkpoint import replay_metrics
+    from prompted_explore.tracking.metric_buffer import BUFFER
+
+    first = _checkpoint_with_interval(tmp_path, active_run, [100, 200])
+    BUFFER.write(first)  # the first interval made it to MLflow
+    _checkpoint_with_interval(tmp_path, active_run, [300, 400])  # killed here: the second did not
+    assert _steps(active_run, "eval/success_rate") == [100, 200]
+    assert replay_metrics(tmp_path / "checkpoint") == 4
+    assert _steps(active_run, "eval/success_rate") == [100, 200, 300, 400]
+    assert _steps(active_run, "train/epsilon") == [100, 200, 300, 400]
+    assert replay_metrics(tmp_path / "checkpoint") == 0  # a second resume writes nothing twice
+    assert _steps(active_run, "eval/success_rate") == [100, 200, 300, 400]
+
+
+def test_a_kill_in_the_middle_of_the_mlflow_write_completes_only_the_missing_part(tmp_path, active_run):
+    from prompted_explore.agents.checkpoint import replay_metrics
+    from prompted_explore.tracking.metric_buffer import BUFFER
+
+    metrics = _checkpoint_with_interval(tmp_path, active_run, [100, 200, 300])
+    BUFFER.write(metrics[:3])  # one batch of several landed before the kill
+    assert replay_metrics(tmp_path / "checkpoint") == 3
+    for key in ("eval/success_rate", "train/epsilon"):
+        assert _steps(active_run, key) == [100, 200, 300]
+
+
+def test_a_kill_between_the_checkpoint_renames_resumes_from_the_previous_one(tmp_path, active_run):
+    from prompted_explore.agents.checkpoint import read_checkpoint
+
+    _checkpoint_with_interval(tmp_path, active_run, [100])
+    ckpt = tmp_path / "checkpoint"
+    ckpt.rename(tmp_path / "checkpoint.old")  # write_checkpoint's first rename done, the second not
+    state = read_checkpoint(ckpt)
+    assert state is not None and state["num_timesteps"] == 100
+    assert json.loads((ckpt / "metrics.json").read_text())[0][2] == 100
+    assert not (tmp_path / "checkpoint.old").exists()
+
+
+def test_no_checkpoint_reads_as_none(tmp_path):
+    from prompted_explore.agents.checkpoint import read_checkpoint
+
+    assert read_checkpoint(tmp_path / "checkpoint") is None
