@@ -280,7 +280,7 @@ def train(cfg: DictConfig) -> dict:
         final = {f"final/{k.split('/', 1)[1]}": v for k, v in metrics_from_summary(summary).items()}
         final["final/llm_actions"] = float(sources.get("llm", 0))
         final["final/episodes"] = float(len(rows))
-        mlflow.log_metrics(final, step=total)
+        BUFFER.write_missing([(k, v, total) for k, v in final.items()])  # once, even if a kill came after it
         import csv
 
         with (out / "final_eval.csv").open("w", newline="") as f:
