@@ -3,8 +3,10 @@
 A proposal mostly copies numbers that are already in the prompt. After each token the latest
 occurrence in the context of the longest recent n-gram proposes the tokens that followed it; the
 whole draft is verified in one forward pass (logits only for those positions), and the longest
-prefix that matches the model's own greedy choices is kept. The output is exactly what plain greedy
-decoding would produce — only faster. The static prompt prefix stays in the KV cache across calls.
+prefix that matches the model's own greedy choices is kept. The output is what plain greedy decoding
+produces — only faster — up to llama.cpp's float rounding, which depends on the batch shape
+(measured: 30 of 30 answers equal to plain greedy decoding; one of 30 flipped under a different
+draft schedule). The static prompt prefix stays in the KV cache across calls.
 
 (llama-cpp-python's ``LlamaPromptLookupDecoding`` drafts from the *first* match — here a few-shot
 example, usually wrong — and needs ``logits_all``, which computes the 262k-way output layer for
