@@ -1,16 +1,25 @@
 """Greedy generation with prompt-lookup drafting on llama-cpp-python's low-level API.
 
-A proposal mostly copies numbers that are already in the prompt. After each token the latest
-occurrence in the context of the longest recent n-gram proposes the tokens that followed it; the
-whole draft is verified in one forward pass (logits only for those positions), and the longest
-prefix that matches the model's own greedy choices is kept. The output is what plain greedy decoding
-produces — only faster — up to llama.cpp's float rounding, which depends on the batch shape
-(measured: 30 of 30 answers equal to plain greedy decoding; one of 30 flipped under a different
-draft schedule). The static prompt prefix stays in the KV cache across calls.
+A proposal mostly copies numbers that are already in the prompt, so the model is asked to *verify*
+guessed tokens (a draft) several per forward pass instead of producing them one pass each; the
+longest prefix of the draft that matches the model's own greedy choices is kept. The output is what
+plain greedy decoding produces — only faster — up to llama.cpp's float rounding, which depends on
+the batch shape (measured: 30 of 30 answers equal to plain greedy decoding).
 
-(llama-cpp-python's ``LlamaPromptLookupDecoding`` drafts from the *first* match — here a few-shot
-example, usually wrong — and needs ``logits_all``, which computes the 262k-way output layer for
-every prompt token; measured slower than plain decoding for this model.)
+What a forward pass costs here (Gemma 3 270M, 2 threads; ``experiments/bench_lookup.py``): ~15 ms
+per pass whatever its size (reading the 262k-way output layer), ~2.5 ms per token and ~2.7 ms more
+per token whose logits are needed. So the draft policy minimises passes and wasted logits rows:
+
+- the *opening* draft is verified in the same pass that evaluates the new part of the prompt: the
+  tokens that every earlier occurrence of the prompt's last three tokens continued with — for a
+  few-shot prompt, the answer opening all examples share (``{"u":``), never an example's numbers;
+- later drafts follow the *latest* occurrence of the last (up to) four tokens — the scene, which
+  comes after the examples — for up to 48 tokens, so a whole candidate is verified in one pass;
+- drafts end before a stop or end-of-sequence token, whose logits would be wasted.
+
+(llama-cpp-python's ``LlamaPromptLookupDecoding`` drafts from the *first* match — a few-shot
+example, usually wrong — and needs ``logits_all``, which computes the output layer for every prompt
+token; measured slower than plain decoding for this model.)
 """
 
 from __future__ import annotations
@@ -18,46 +27,90 @@ from __future__ import annotations
 import numpy as np
 
 
+def _occurrences(arr: np.ndarray, size: int) -> np.ndarray:
+    """Start indices of earlier occurrences of the last ``size`` tokens of ``arr``."""
+    n = len(arr)
+    if size < 1 or n <= size:
+        return np.empty(0, dtype=np.int64)
+    windows = np.lib.stride_tricks.sliding_window_view(arr[: n - 1], size)
+    return np.nonzero(np.all(windows == arr[n - size :], axis=1))[0]
+
+
 class LookupGenerator:
-    def __init__(self, llm, max_ngram: int = 8, max_draft: int = 16) -> None:
+    def __init__(self, llm, ngram: int = 4, max_draft: int = 48, opening_ngram: int = 3) -> None:
         self.llm = llm
-        self.max_ngram = max_ngram
+        self.ngram = ngram
         self.max_draft = max_draft
+        self.opening_ngram = opening_ngram
         self.cached: list[int] = []  # tokens whose keys/values are in the KV cache, in order
         self.n_vocab = llm.n_vocab()
+        self.passes = 0  # forward passes and logits rows, for the benchmark
+        self.rows = 0
 
     def invalidate(self) -> None:
         self.cached = []
 
-    def _decode(self, tokens: list[int], pos: int, all_logits: bool) -> np.ndarray:
+    def _decode(self, tokens: list[int], pos: int, n_logits: int) -> np.ndarray:
+        """Evaluate ``tokens`` at ``pos``; logits (n_logits, vocab) of the last n_logits tokens."""
         llm = self.llm
-        out = None
         n_batch = llm.n_batch
-        for i in range(0, len(tokens), n_batch):
-            chunk = tokens[i : i + n_batch]
-            last = i + n_batch >= len(tokens)
-            llm._batch.set_batch(chunk, n_past=pos + i, logits_all=all_logits and last)
+        tail = min(len(tokens), n_batch)
+        lead = len(tokens) - tail
+        for i in range(0, lead, n_batch):
+            chunk = tokens[i : min(i + n_batch, lead)]
+            llm._batch.set_batch(chunk, n_past=pos + i, logits_all=False)
+            llm._batch.batch.logits[len(chunk) - 1] = 0
             llm._ctx.decode(llm._batch)
-            if last:
-                rows = len(chunk) if all_logits else 1
-                out = np.ctypeslib.as_array(llm._ctx.get_logits(), shape=(rows * self.n_vocab,)).reshape(rows, self.n_vocab)
+            self.passes += 1
+        chunk = tokens[lead:]
+        llm._batch.set_batch(chunk, n_past=pos + lead, logits_all=False)
+        for i in range(len(chunk)):
+            llm._batch.batch.logits[i] = int(i >= len(chunk) - n_logits)
+        llm._ctx.decode(llm._batch)
+        self.passes += 1
+        self.rows += n_logits
+        return np.ctypeslib.as_array(llm._ctx.get_logits(), shape=(n_logits * self.n_vocab,)).reshape(n_logits, self.n_vocab)
+
+    def _opening(self, ctx: list[int]) -> list[int]:
+        """The continuation all earlier occurrences of the context's last tokens share (>= 2 of them)."""
+        arr = np.asarray(ctx, dtype=np.int64)
+        size = self.opening_ngram
+        hits = _occurrences(arr, size)
+        if len(hits) < 2:
+            return []
+        out: list[int] = []
+        for j in range(self.max_draft):
+            at = hits + size + j
+            if np.any(at >= len(arr) - size):  # ran into a later occurrence or the end
+                break
+            vals = arr[at]
+            if np.any(vals != vals[0]):
+                break
+            out.append(int(vals[0]))
         return out
 
     def _draft(self, ctx: list[int]) -> list[int]:
+        """What followed the latest occurrence of the longest recent n-gram (<= self.ngram tokens)."""
         arr = np.asarray(ctx, dtype=np.int64)
-        n = len(arr)
-        for size in range(min(self.max_ngram, n - 1), 0, -1):
-            tail = arr[n - size :]
-            windows = np.lib.stride_tricks.sliding_window_view(arr[: n - 1], size)
-            hits = np.nonzero(np.all(windows == tail, axis=1))[0]
+        for size in range(min(self.ngram, len(arr) - 1), 0, -1):
+            hits = _occurrences(arr, size)
             if len(hits):
-                start = int(hits[-1]) + size  # the latest occurrence: the scene, not an example
+                start = int(hits[-1]) + size
                 return arr[start : start + self.max_draft].tolist()
         return []
+
+    def _until_stop(self, draft: list[int], stop: bytes) -> list[int]:
+        eos = self.llm.token_eos()
+        for i, tok in enumerate(draft):
+            if tok == eos or stop in self.llm.detokenize([tok]):
+                return draft[:i]
+        return draft
 
     def generate(self, prompt: str, max_tokens: int, stop: str = "\n") -> tuple[str, int, int]:
         """Greedy continuation of ``prompt`` up to ``stop`` (excluded); returns (text, n_prompt, n_out)."""
         llm = self.llm
+        stop_b = stop.encode()
+        eos = llm.token_eos()
         tokens = llm.tokenize(prompt.encode("utf-8"), add_bos=True, special=False)
         common = 0
         for a, b in zip(self.cached, tokens):
@@ -66,43 +119,30 @@ class LookupGenerator:
             common += 1
         common = min(common, len(tokens) - 1)  # re-evaluate at least the last token for its logits
         llm._ctx.kv_cache_seq_rm(-1, common, -1)
-        logits = self._decode(tokens[common:], common, all_logits=False)
-        pos = len(tokens)
         ctx = list(tokens)
-        nxt = int(np.argmax(logits[-1]))
         out: list[int] = []
-        eos = llm.token_eos()
-        text = b""
-        while len(out) < max_tokens:
-            if nxt == eos:
-                break
-            piece = llm.detokenize([nxt])
-            if stop.encode() in piece and out:
+        draft = self._until_stop(self._opening(ctx), stop_b)[:max_tokens]
+        logits = self._decode(tokens[common:] + draft, common, n_logits=len(draft) + 1)
+        pos = len(tokens)  # tokens before the draft; the KV cache holds them and the draft
+        while True:
+            preds = np.argmax(logits, axis=1)
+            accepted = 0
+            while accepted < len(draft) and int(preds[accepted]) == draft[accepted]:
+                out.append(draft[accepted])
+                ctx.append(draft[accepted])
+                accepted += 1
+            pos += accepted
+            llm._ctx.kv_cache_seq_rm(-1, pos, -1)  # drop the rejected part of the draft
+            nxt = int(preds[accepted])
+            if len(out) >= max_tokens or nxt == eos or (stop_b in llm.detokenize([nxt]) and out):
                 break
             out.append(nxt)
             ctx.append(nxt)
-            text += piece
             if len(out) >= max_tokens:
+                llm._ctx.kv_cache_seq_rm(-1, pos, -1)
                 break
-            draft = self._draft(ctx)[: max(0, max_tokens - len(out))]
-            logits = self._decode([nxt, *draft], pos, all_logits=True)
-            preds = np.argmax(logits, axis=1)
-            accepted = 0
-            stopped = False
-            while accepted < len(draft) and int(preds[accepted]) == draft[accepted]:
-                tok = draft[accepted]
-                piece = llm.detokenize([tok])
-                if tok == eos or stop.encode() in piece:
-                    stopped = True
-                    break
-                out.append(tok)
-                ctx.append(tok)
-                text += piece
-                accepted += 1
-            pos += 1 + accepted
-            llm._ctx.kv_cache_seq_rm(-1, pos, -1)
-            if stopped:
-                break
-            nxt = int(preds[accepted])
+            draft = self._until_stop(self._draft(ctx), stop_b)[: max_tokens - len(out)]
+            logits = self._decode([nxt, *draft], pos, n_logits=len(draft) + 1)
+            pos += 1
         self.cached = ctx[:pos]
-        return text.decode("utf-8", errors="ignore"), len(tokens), len(out)
+        return llm.detokenize(out).decode("utf-8", errors="ignore"), len(tokens), len(out)

@@ -1,0 +1,107 @@
+"""Benchmark the embedded model's greedy decoding policies on the compact prompt.
+
+    python experiments/bench_lookup.py [--per-level 10] [--repeats 2] [--threads 2] [--json]
+
+Three policies of ``guidance.lookup_decoding.LookupGenerator`` on the same llama context, interleaved
+scene by scene in one process (the machine's speed drifts; side by side is the only fair way):
+
+- ``plain``: no drafting — one forward pass per answer token (plain greedy decoding);
+- ``lookup_v1``: the first prompt-lookup policy (longest recent 8-gram, 16-token drafts, the prompt
+  evaluated in a pass of its own);
+- ``lookup``: the current default (opening draft verified with the prompt, latest 4-gram, 48-token
+  drafts that end before the stop token).
+
+Before every timed call the KV cache holds what the previous scene's prompt shares with this one (the
+static prefix and more), as in training. Prints per
+policy the median and 95th-percentile latency, forward passes and logits rows per answer, and how
+many answers equal plain greedy decoding; with --json the last line is one JSON object.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import statistics
+import time
+
+import numpy as np
+
+from prompted_explore.envs.env import PushGraspEnv
+from prompted_explore.envs.scene import LEVELS
+from prompted_explore.guidance.embedded import flatten, model_path
+from prompted_explore.guidance.lookup_decoding import LookupGenerator
+from prompted_explore.guidance.prompt import PromptTemplate
+
+POLICIES = {
+    "plain": dict(max_draft=0, opening_ngram=0),
+    "lookup_v1": dict(ngram=8, max_draft=16, opening_ngram=0),
+    "lookup": dict(),
+}
+
+
+def scene_prompts(per_level: int, template: str) -> list[str]:
+    tpl = PromptTemplate.load(template)
+    env = PushGraspEnv()
+    prompts = []
+    for li, level in enumerate(LEVELS):
+        for i in range(per_level):
+            _, info = env.reset(seed=1000 * li + i, options={"occlusion": level})
+            prompts.append(flatten(tpl.messages(info["abstraction"])))
+    env.close()
+    return prompts
+
+
+def main() -> None:
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--per-level", type=int, default=10)
+    ap.add_argument("--repeats", type=int, default=2)
+    ap.add_argument("--threads", type=int, default=2)
+    ap.add_argument("--template", default="compact_v1")
+    ap.add_argument("--json", action="store_true")
+    args = ap.parse_args()
+
+    from llama_cpp import Llama
+
+    prompts = scene_prompts(args.per_level, args.template)
+    llm = Llama(model_path=str(model_path()), n_ctx=2048, n_threads=args.threads, n_threads_batch=args.threads,
+                n_batch=512, seed=0, verbose=False)
+    gens = {name: LookupGenerator(llm, **kw) for name, kw in POLICIES.items()}
+    gens["plain"].generate(prompts[-1], 64)  # fill the static prefix
+    tokenized = [llm.tokenize(p.encode("utf-8"), add_bos=True, special=False) for p in prompts]
+    lat = {n: [] for n in gens}
+    passes = {n: [] for n in gens}
+    rows = {n: [] for n in gens}
+    answers = {n: [] for n in gens}
+    for rep in range(args.repeats):
+        for i, prompt in enumerate(prompts):
+            for name, gen in gens.items():
+                # as in training, only what this prompt shares with the previous one is cached (the KV
+                # cache holds this prompt after the previous policy's call: claim only the shared part)
+                gen.cached = list(tokenized[i - 1])
+                gen.passes = gen.rows = 0
+                t0 = time.perf_counter()
+                text, _, _ = gen.generate(prompt, 64)
+                lat[name].append(time.perf_counter() - t0)
+                passes[name].append(gen.passes)
+                rows[name].append(gen.rows)
+                if rep == 0:
+                    answers[name].append(text)
+    llm.close()
+    result = {}
+    print(f"{len(prompts)} scenes x {args.repeats} repeats, {args.threads} threads, template {args.template}")
+    print("| policy | latency p50 / p95 (s) | passes / answer | logits rows / answer | equal to plain greedy |")
+    print("|---|---|---|---|---|")
+    for name in gens:
+        same = sum(a == b for a, b in zip(answers[name], answers["plain"]))
+        r = dict(latency_p50_s=round(statistics.median(lat[name]), 4),
+                 latency_p95_s=round(float(np.percentile(lat[name], 95)), 4),
+                 passes=statistics.median(passes[name]), rows=statistics.median(rows[name]),
+                 equal_to_plain=f"{same}/{len(prompts)}")
+        result[name] = r
+        print(f"| {name} | {r['latency_p50_s']:.3f} / {r['latency_p95_s']:.3f} | {r['passes']:g} | {r['rows']:g} | {r['equal_to_plain']} |")
+    if args.json:
+        print(json.dumps(result))
+
+
+if __name__ == "__main__":
+    main()
