@@ -25,6 +25,7 @@ def _compose(overrides, tmp_path=None):
             cfg.paths.root = str(Path(__file__).resolve().parents[1])
             cfg.paths.output_dir = str(tmp_path / "run")
             cfg.paths.proposal_cache = str(tmp_path / "proposal_cache.sqlite")
+            cfg.paths.low_level_snapshots = str(tmp_path / "snapshots")
             cfg.logger.tracking_uri = f"sqlite:///{tmp_path}/mlflow.db"
             del cfg["hydra"]
     return cfg

@@ -94,6 +94,7 @@ class PathsConf:
     root: str = MISSING
     output_dir: str = MISSING
     proposal_cache: Optional[str] = None  # shared SQLite proposal cache; None: one per run
+    low_level_snapshots: Optional[str] = None  # SAC-phase snapshots shared with the PPO gate; None: off
 
 
 @dataclass

@@ -104,13 +104,14 @@ def load_low_level(ref: str):
     return SAC.load(ref, device="cpu")
 
 
-def attach_mlflow_logger(model) -> None:
-    """SB3's logger (losses/*, train/*) goes to MLflow; a loaded model needs it set again."""
+def attach_mlflow_logger(model, step_offset: int = 0) -> None:
+    """SB3's logger (losses/*, train/*) goes to MLflow; a loaded model needs it set again. SB3 logs at
+    the model's own timestep: ``step_offset`` makes the gate's PPO log at the method's env steps."""
     from stable_baselines3.common.logger import Logger
 
     from prompted_explore.tracking.sb3_writer import MLflowOutputFormat
 
-    model.set_logger(Logger(folder=None, output_formats=[MLflowOutputFormat()]))
+    model.set_logger(Logger(folder=None, output_formats=[MLflowOutputFormat(step_offset)]))
 
 
 def check_consistency(cfg: DictConfig) -> None:
@@ -119,6 +120,49 @@ def check_consistency(cfg: DictConfig) -> None:
         raise ValueError("gate=ppo needs algo=ppo_gate (the gate's PPO hyperparameters); experiment=llm_sac_ppo_gate sets both")
     if not cfg.gate.enabled and cfg.algo.get("ppo") is not None:
         raise ValueError("algo=ppo_gate trains a PPO gate: use it with gate=ppo")
+
+
+def write_gate_boundary(cfg: DictConfig, ckpt_dir: Path, run_id: str, low_steps: int, reached: dict, mixer,
+                        sources: dict, history: list, metrics: list) -> None:
+    """The checkpoint at the end of the gate method's SAC phase: a kill from here on resumes in the gate."""
+    from prompted_explore.agents.checkpoint import write_checkpoint
+
+    write_checkpoint(ckpt_dir, None, run_id, low_steps, 0,
+                     {"reached": {str(k): v for k, v in reached.items()}, "history": [], "recent": []}, mixer,
+                     {"phase": "gate", "gate_env": {"lambda": cfg.gate.lambda_init, "t": low_steps, "sources": {}},
+                      "low_steps": low_steps, "sac_sources": sources, "sac_history": history}, metrics)
+
+
+class _FrozenMixer:
+    """A mixer state read from a snapshot, in the shape write_checkpoint asks for."""
+
+    def __init__(self, state: dict) -> None:
+        self._state = state
+
+    def state(self) -> dict:
+        return self._state
+
+
+def fork_low_level(cfg: DictConfig, snap_dir: Path, ckpt_dir: Path, out: Path, run_id: str, low_steps: int) -> str | None:
+    """Start a gate run from a finished donor's SAC-phase snapshot (agents.low_level_snapshot): its
+    low level, proposal records and the phase-boundary checkpoint carrying the donor's metrics up to
+    the boundary (written to this run on resume). Returns the donor's run id, or None to train here."""
+    import shutil
+
+    from prompted_explore.agents.low_level_snapshot import donor_metrics, find_snapshot
+    from prompted_explore.tracking.mlflow_store import import_mlflow
+
+    client = import_mlflow().tracking.MlflowClient()
+    snap = find_snapshot(snap_dir, client)
+    if snap is None:
+        return None
+    shutil.copyfile(snap_dir / "low_level.zip", out / "low_level.zip")
+    if (snap_dir / "proposals.jsonl").exists():
+        shutil.copyfile(snap_dir / "proposals.jsonl", out / "proposals.jsonl")
+    mixer = _FrozenMixer(snap["mixer"]) if snap["mixer"] is not None else None
+    write_gate_boundary(cfg, ckpt_dir, run_id, low_steps, snap["reached"], mixer, snap["sources"], snap["history"],
+                        donor_metrics(client, snap["donor_run_id"], low_steps))
+    return snap["donor_run_id"]
 
 
 def train_gate(cfg: DictConfig, low_level, mixer, eval_env, steps: int, offset: int, reached: dict, run_id: str,
@@ -158,7 +202,7 @@ def train_gate(cfg: DictConfig, low_level, mixer, eval_env, steps: int, offset: 
         gate = PPO("MlpPolicy", Monitor(env), seed=cfg.seed, device="cpu", verbose=0, gamma=cfg.algo.gamma,
                    n_steps=p.n_steps, batch_size=p.batch_size, n_epochs=p.n_epochs, learning_rate=p.learning_rate,
                    ent_coef=p.ent_coef, policy_kwargs={"net_arch": list(p.net_arch)})
-    attach_mlflow_logger(gate)
+    attach_mlflow_logger(gate, step_offset=offset)
     callbacks = [cb]
     if cfg.budget.checkpoint_every > 0:
         callbacks.append(CheckpointCallback(ckpt_dir, cfg.budget.checkpoint_every, run_id, cb, mixer, step_offset=offset,
@@ -174,9 +218,9 @@ def train(cfg: DictConfig) -> dict:
         read_checkpoint,
         replay_metrics,
         restore,
-        write_checkpoint,
     )
     from prompted_explore.agents.guided_sac import GuidedSAC
+    from prompted_explore.agents.low_level_snapshot import SnapshotCallback, sac_phase_key
     from prompted_explore.envs.rendering import record_episode
     from prompted_explore.envs.scene import load_scene_dir
     from prompted_explore.evaluation.evaluator import evaluate_policy, metrics_from_summary
@@ -217,6 +261,15 @@ def train(cfg: DictConfig) -> dict:
                 mlflow.log_artifact(str(overrides))
         else:
             replay_metrics(ckpt_dir)
+        snapshots = cfg.paths.get("low_level_snapshots")
+        fork_step = int(total * cfg.gate.low_level_fraction)
+        snap_dir = Path(snapshots) / sac_phase_key(cfg, fork_step, tags["git_commit"], VOLATILE) if snapshots else None
+        if state is None and cfg.gate.enabled and not cfg.gate.low_level and snap_dir is not None:
+            donor = fork_low_level(cfg, snap_dir, ckpt_dir, out, run.info.run_id, fork_step)
+            if donor is not None:  # continue as a gate run resumed at the phase boundary
+                mlflow.set_tag("low_level_forked_from", donor)
+                state = read_checkpoint(ckpt_dir)
+                replay_metrics(ckpt_dir)
         eval_env = build_env(cfg, training=False)
         mixer, proposer = build_mixer(cfg, out)
         env = None
@@ -244,16 +297,16 @@ def train(cfg: DictConfig) -> dict:
             else:
                 low_level, done = build_model(cfg, env, mixer), 0
             callbacks = [cb, CheckpointCallback(ckpt_dir, every, run.info.run_id, cb, mixer)] if every > 0 else [cb]
+            if snap_dir is not None and not cfg.gate.enabled and done < fork_step < total:
+                # this run's first fork_step steps are the gate method's SAC phase: leave them to share
+                callbacks.append(SnapshotCallback(snap_dir, fork_step, run.info.run_id, cb, mixer, out / "proposals.jsonl"))
             low_level.learn(total_timesteps=low_steps - done, callback=callbacks, reset_num_timesteps=state is None)
             sources = dict(low_level.action_sources)
             history += cb.history
             low_level.save(out / ("low_level.zip" if cfg.gate.enabled else "model.zip"))
             metrics = BUFFER.take()
             if cfg.gate.enabled and every > 0:  # the phase boundary: a kill from here on resumes in the gate
-                write_checkpoint(ckpt_dir, None, run.info.run_id, low_steps, 0,
-                                 {"reached": {str(k): v for k, v in reached.items()}, "history": [], "recent": []}, mixer,
-                                 {"phase": "gate", "gate_env": {"lambda": cfg.gate.lambda_init, "t": low_steps, "sources": {}},
-                                  "low_steps": low_steps, "sac_sources": sources, "sac_history": history}, metrics)
+                write_gate_boundary(cfg, ckpt_dir, run.info.run_id, low_steps, reached, mixer, sources, history, metrics)
             BUFFER.write(metrics)
         if cfg.gate.enabled:
             if gate_phase and not cfg.gate.low_level:

@@ -8,6 +8,9 @@ from prompted_explore.tracking.metric_buffer import BUFFER
 
 
 class MLflowOutputFormat(KVWriter):
+    def __init__(self, step_offset: int = 0) -> None:
+        self.step_offset = step_offset  # env steps of an earlier phase (the gate's SAC low level)
+
     def write(self, key_values: dict, key_excluded: dict, step: int = 0) -> None:
         metrics = {}
         for key, value in key_values.items():
@@ -18,7 +21,7 @@ class MLflowOutputFormat(KVWriter):
                 name = key.replace("train/", "losses/", 1) if key.startswith("train/") and "loss" in key else key
                 metrics[name] = float(value)
         if metrics:
-            BUFFER.log(metrics, step)
+            BUFFER.log(metrics, self.step_offset + step)
 
     def close(self) -> None:
         pass

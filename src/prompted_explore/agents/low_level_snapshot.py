@@ -1,0 +1,100 @@
+"""Share the PPO gate's SAC phase with the guided SAC run it duplicates.
+
+The gate method trains its SAC low level on the first ``gate.low_level_fraction`` of the budget
+exactly as ``llm_sac_shaping`` trains on its whole budget (same env, shaping, guidance, proposer,
+SAC hyperparameters and seed), so the two runs are one seeded trajectory up to that step. A SAC run
+that passes that step leaves a *snapshot* — the low level's weights after that step's update, the
+eval history, thresholds reached, action counts, mixer state and its proposal records — under
+``paths.low_level_snapshots``, keyed on everything that determines the SAC phase (``sac_phase_key``).
+A gate run with the same key, started after its donor has FINISHED in the same MLflow store, starts
+from the snapshot instead of retraining: it copies the donor's metrics up to that step into its own
+run, writes the phase-boundary checkpoint its own SAC phase would have written, and goes on exactly
+as a gate run resumed at the phase boundary (``tests/test_low_level_snapshot.py`` checks that a
+forked run's metrics equal an unforked one's). Without a finished donor it trains the SAC phase
+itself.
+"""
+
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+import shutil
+from pathlib import Path
+
+from omegaconf import DictConfig, OmegaConf
+from stable_baselines3.common.callbacks import BaseCallback
+
+STATE = "snapshot.json"
+
+
+def sac_phase_key(cfg: DictConfig, step: int, commit: str, volatile: tuple[str, ...]) -> str:
+    """What determines a SAC phase of ``step`` env steps: the run's config without the volatile keys,
+    the method's name, the gate and the gate's PPO hyperparameters, plus the step and the code."""
+    kept = OmegaConf.create({k: cfg[k] for k in cfg if k not in (*volatile, "method", "gate")})
+    kept = OmegaConf.merge(kept, {})
+    data = OmegaConf.to_container(kept, resolve=True)
+    data["algo"] = {k: v for k, v in data["algo"].items() if k not in ("name", "ppo")}
+    data["sac_phase_steps"] = int(step)
+    data["commit"] = commit
+    return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:16]
+
+
+class SnapshotCallback(BaseCallback):
+    """In a SAC run: at env step ``step`` record the run state; one step later (the weights after
+    ``step``'s gradient update, which SB3 applies after the step's callbacks) write the snapshot."""
+
+    def __init__(self, directory: Path, step: int, run_id: str, training_cb, mixer, proposals: Path) -> None:
+        super().__init__()
+        self.dir = Path(directory)
+        self.step = step
+        self.run_id = run_id
+        self.training_cb = training_cb
+        self.mixer = mixer
+        self.proposals = Path(proposals)
+        self._state: dict | None = None
+
+    def _on_step(self) -> bool:
+        if self.num_timesteps == self.step:
+            self._state = {
+                "donor_run_id": self.run_id, "step": self.step,
+                "reached": {str(k): v for k, v in self.training_cb.reached.items()},
+                "history": copy.deepcopy(self.training_cb.history),
+                "sources": dict(self.model.action_sources),
+                "mixer": self.mixer.state() if self.mixer is not None else None,
+            }
+        elif self.num_timesteps == self.step + 1 and self._state is not None:
+            self._write()
+        return True
+
+    def _write(self) -> None:
+        tmp = self.dir.with_name(self.dir.name + ".tmp")
+        shutil.rmtree(tmp, ignore_errors=True)
+        tmp.mkdir(parents=True)
+        self.model.save(tmp / "low_level.zip")
+        if self.proposals.exists():
+            shutil.copyfile(self.proposals, tmp / "proposals.jsonl")
+        (tmp / STATE).write_text(json.dumps(self._state))
+        shutil.rmtree(self.dir, ignore_errors=True)
+        tmp.rename(self.dir)
+        self._state = None
+
+
+def find_snapshot(directory: Path, client) -> dict | None:
+    """The snapshot in ``directory`` if its donor run has FINISHED in ``client``'s store, else None."""
+    path = Path(directory) / STATE
+    if not path.exists():
+        return None
+    snap = json.loads(path.read_text())
+    try:
+        status = client.get_run(snap["donor_run_id"]).info.status
+    except Exception:  # noqa: BLE001 - another store, or a deleted run: train the phase here
+        return None
+    return snap if status == "FINISHED" else None
+
+
+def donor_metrics(client, run_id: str, last_step: int) -> list[tuple[str, float, int]]:
+    """The donor's (key, value, step) metrics up to and including ``last_step``."""
+    keys = client.get_run(run_id).data.metrics.keys()
+    return sorted((m.key, float(m.value), int(m.step)) for k in keys for m in client.get_metric_history(run_id, k)
+                  if m.step <= last_step)

@@ -1,0 +1,92 @@
+"""The PPO gate's SAC phase shared with llm_sac_shaping of the same seed: the key that decides when
+two runs share it, and a forked gate run equal to an unforked one, metric for metric."""
+
+from pathlib import Path
+
+from hydra import compose, initialize_config_dir
+from hydra.core.global_hydra import GlobalHydra
+from omegaconf import open_dict
+
+from prompted_explore.agents.low_level_snapshot import sac_phase_key
+from prompted_explore.config_schema import register
+from prompted_explore.train import VOLATILE
+
+CONF = Path(__file__).resolve().parents[1] / "conf"
+TINY = ["budget=quick", "budget.total_steps=240", "budget.eval_every=60", "budget.eval_episodes=2",
+        "budget.final_eval_episodes=3", "budget.checkpoint_every=120", "algo.learning_starts=40", "algo.batch_size=32",
+        "guidance.t_guide=40", "logger.log_every=20", "logger.progress_bar=false", "logger.gif=false"]
+
+
+def _cfg(overrides, tmp_path=None, run="run", snapshots=True):
+    register()
+    GlobalHydra.instance().clear()
+    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
+        cfg = compose("train", overrides=overrides)
+    if tmp_path is not None:
+        with open_dict(cfg):
+            cfg.paths.root = str(Path(__file__).resolve().parents[1])
+            cfg.paths.output_dir = str(tmp_path / run)
+            cfg.paths.proposal_cache = str(tmp_path / "proposal_cache.sqlite")
+            cfg.paths.low_level_snapshots = str(tmp_path / "snapshots") if snapshots else None
+            cfg.logger.tracking_uri = f"sqlite:///{tmp_path}/mlflow.db"
+    return cfg
+
+
+def _key(overrides, step=21000):
+    with open_dict(cfg := _cfg(overrides)):
+        cfg.paths.root = "/x"
+    return sac_phase_key(cfg, step, "c0ffee", VOLATILE)
+
+
+def test_the_gate_shares_its_sac_phase_with_llm_sac_shaping_of_the_same_seed_only():
+    gate = _key(["experiment=llm_sac_ppo_gate", "seed=3"])
+    assert gate == _key(["experiment=llm_sac_shaping", "seed=3"])
+    assert gate != _key(["experiment=llm_sac_shaping", "seed=4"])
+    assert gate != _key(["experiment=sac_shaping", "seed=3"])  # no LLM: another trajectory
+    assert gate != _key(["experiment=llm_sac_shaping", "seed=3", "algo.learning_rate=1e-4"])
+    assert gate != _key(["experiment=llm_sac_ppo_gate", "seed=3"], step=15000)  # another phase length
+    assert gate == _key(["experiment=llm_sac_ppo_gate", "seed=3", "gate.k_grasp=0.5"])  # the gate's own terms
+
+
+def _histories(client, run_id):
+    keys = client.get_run(run_id).data.metrics.keys()
+    timing = ("perf/", "time/fps", "time/time_elapsed")  # wall-clock figures differ between any two runs
+    return {k: sorted((m.step, m.value) for m in client.get_metric_history(run_id, k))
+            for k in keys if not k.startswith(timing)}
+
+
+def test_forked_gate_run_equals_an_unforked_one(tmp_path):
+    import mlflow
+
+    from prompted_explore.train import train
+
+    donor = train(_cfg(["experiment=llm_sac_shaping", *TINY], tmp_path, "donor"))
+    snaps = list((tmp_path / "snapshots").iterdir())
+    assert len(snaps) == 1 and (snaps[0] / "low_level.zip").exists()
+    plain = train(_cfg(["experiment=llm_sac_ppo_gate", *TINY], tmp_path, "plain", snapshots=False))
+    forked = train(_cfg(["experiment=llm_sac_ppo_gate", *TINY], tmp_path, "forked"))
+    client = mlflow.tracking.MlflowClient(tracking_uri=f"sqlite:///{tmp_path}/mlflow.db")
+    assert client.get_run(forked["run_id"]).data.tags.get("low_level_forked_from") == donor["run_id"]
+    assert "low_level_forked_from" not in client.get_run(plain["run_id"]).data.tags
+    a, b = _histories(client, plain["run_id"]), _histories(client, forked["run_id"])
+    assert sorted(a) == sorted(b)
+    for key in a:
+        assert a[key] == b[key], key
+    assert any(s <= 168 for s, _ in a["eval/success_rate"]) and any(s > 168 for s, _ in a["eval/success_rate"])
+    assert a["time/iterations"] and all(s > 168 for s, _ in a["time/iterations"])  # PPO logs at method steps
+    assert forked["success_rate"] == plain["success_rate"] and forked["action_sources"] == plain["action_sources"]
+    # the forked run trained no SAC phase of its own: its proposal records are the donor's
+    assert (tmp_path / "forked" / "proposals.jsonl").read_text() == (tmp_path / "donor" / "proposals.jsonl").read_text()
+
+
+def test_no_finished_donor_means_no_fork(tmp_path):
+    from prompted_explore.agents.low_level_snapshot import find_snapshot
+
+    class Client:
+        def get_run(self, run_id):
+            raise KeyError(run_id)
+
+    assert find_snapshot(tmp_path / "absent", Client()) is None
+    (tmp_path / "s").mkdir()
+    (tmp_path / "s" / "snapshot.json").write_text('{"donor_run_id": "gone"}')
+    assert find_snapshot(tmp_path / "s", Client()) is None
