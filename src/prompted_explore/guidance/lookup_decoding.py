@@ -4,7 +4,8 @@ A proposal mostly copies numbers that are already in the prompt, so the model is
 guessed tokens (a draft) several per forward pass instead of producing them one pass each; the
 longest prefix of the draft that matches the model's own greedy choices is kept. The output is what
 plain greedy decoding produces — only faster — up to llama.cpp's float rounding, which depends on
-the batch shape (measured: 30 of 30 answers equal to plain greedy decoding).
+the batch shape (measured, ``experiments/bench_lookup.py --per-level 30``: 88 of 90 answers equal to
+plain greedy decoding; the first drafting policy 89 of 90).
 
 What a forward pass costs here (Gemma 3 270M, 2 threads; ``experiments/bench_lookup.py``): ~15 ms
 per pass whatever its size (reading the 262k-way output layer), ~2.5 ms per token and ~2.7 ms more
