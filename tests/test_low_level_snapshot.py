@@ -1,8 +1,10 @@
 """The PPO gate's SAC phase shared with llm_sac_shaping of the same seed: the key that decides when
 two runs share it, and a forked gate run equal to an unforked one, metric for metric."""
 
+import json
 from pathlib import Path
 
+import pytest
 from hydra import compose, initialize_config_dir
 from hydra.core.global_hydra import GlobalHydra
 from omegaconf import open_dict
@@ -87,6 +89,32 @@ def test_no_finished_donor_means_no_fork(tmp_path):
             raise KeyError(run_id)
 
     assert find_snapshot(tmp_path / "absent", Client()) is None
+    whole = {"donor_run_id": "gone", "step": 1, "reached": {}, "history": [], "sources": {}, "mixer": None}
     (tmp_path / "s").mkdir()
-    (tmp_path / "s" / "snapshot.json").write_text('{"donor_run_id": "gone"}')
-    assert find_snapshot(tmp_path / "s", Client()) is None
+    (tmp_path / "s" / "low_level.zip").write_bytes(b"")
+    (tmp_path / "s" / "snapshot.json").write_text(json.dumps(whole))
+    assert find_snapshot(tmp_path / "s", Client()) is None  # its donor is not in this store
+
+
+class _Finished:
+    def get_run(self, run_id):
+        return type("Run", (), {"info": type("Info", (), {"status": "FINISHED"})()})()
+
+
+@pytest.mark.parametrize("text", ["{not json", "[]", '{"donor_run_id": "x"}', ""])
+def test_a_malformed_snapshot_is_ignored_not_fatal(tmp_path, text):
+    from prompted_explore.agents.low_level_snapshot import find_snapshot
+
+    (tmp_path / "low_level.zip").write_bytes(b"")
+    (tmp_path / "snapshot.json").write_text(text)
+    assert find_snapshot(tmp_path, _Finished()) is None
+
+
+def test_a_snapshot_without_its_model_is_ignored(tmp_path):
+    from prompted_explore.agents.low_level_snapshot import find_snapshot
+
+    whole = {"donor_run_id": "x", "step": 1, "reached": {}, "history": [], "sources": {}, "mixer": None}
+    (tmp_path / "snapshot.json").write_text(json.dumps(whole))
+    assert find_snapshot(tmp_path, _Finished()) is None
+    (tmp_path / "low_level.zip").write_bytes(b"")
+    assert find_snapshot(tmp_path, _Finished()) == whole

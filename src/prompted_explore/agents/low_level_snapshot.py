@@ -81,11 +81,21 @@ class SnapshotCallback(BaseCallback):
 
 
 def find_snapshot(directory: Path, client) -> dict | None:
-    """The snapshot in ``directory`` if its donor run has FINISHED in ``client``'s store, else None."""
+    """The snapshot in ``directory`` if it is whole and its donor run has FINISHED in ``client``'s
+    store, else None (the gate then trains its own SAC phase; nothing is lost)."""
+    import logging
+
     path = Path(directory) / STATE
     if not path.exists():
         return None
-    snap = json.loads(path.read_text())
+    try:
+        snap = json.loads(path.read_text())
+        keys = {"donor_run_id", "step", "reached", "history", "sources", "mixer"}
+        if not isinstance(snap, dict) or not keys <= snap.keys() or not (Path(directory) / "low_level.zip").exists():
+            raise ValueError("incomplete snapshot")
+    except (OSError, ValueError) as err:
+        logging.getLogger(__name__).warning("ignoring low-level snapshot %s (%s): training the SAC phase", directory, err)
+        return None
     try:
         status = client.get_run(snap["donor_run_id"]).info.status
     except Exception:  # noqa: BLE001 - another store, or a deleted run: train the phase here
