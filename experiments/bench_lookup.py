@@ -8,8 +8,10 @@ scene by scene in one process (the machine's speed drifts; side by side is the o
 - ``plain``: no drafting — one forward pass per answer token (plain greedy decoding);
 - ``lookup_v1``: the first prompt-lookup policy (longest recent 8-gram, 16-token drafts, the prompt
   evaluated in a pass of its own);
-- ``lookup``: the current default (opening draft verified with the prompt, latest 4-gram, 48-token
-  drafts that end before the stop token).
+- ``lookup``: the current drafting policy (opening draft verified with the prompt, latest 4-gram,
+  48-token drafts that end before the stop token) on the full model;
+- ``lookup_pruned``: the same policy on the pruned-vocabulary copy of the model
+  (``guidance.pruned_vocab``) — the embedded proposer's default — in its own llama context.
 
 Before every timed call the KV cache holds what the previous scene's prompt shares with this one (the
 static prefix and more), as in training. Prints per
@@ -30,7 +32,8 @@ from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.envs.scene import LEVELS
 from prompted_explore.guidance.embedded import flatten, model_path
 from prompted_explore.guidance.lookup_decoding import LookupGenerator
-from prompted_explore.guidance.prompt import PromptTemplate
+from prompted_explore.guidance.prompt import PromptTemplate, vocabulary_text
+from prompted_explore.guidance.pruned_vocab import PrunedVocabulary, pruned_model
 
 POLICIES = {
     "plain": dict(max_draft=0, opening_ngram=0),
@@ -63,11 +66,17 @@ def main() -> None:
     from llama_cpp import Llama
 
     prompts = scene_prompts(args.per_level, args.template)
-    llm = Llama(model_path=str(model_path()), n_ctx=2048, n_threads=args.threads, n_threads_batch=args.threads,
-                n_batch=512, seed=0, verbose=False)
-    gens = {name: LookupGenerator(llm, **kw) for name, kw in POLICIES.items()}
-    gens["plain"].generate(prompts[-1], 64)  # fill the static prefix
-    tokenized = [llm.tokenize(p.encode("utf-8"), add_bos=True, special=False) for p in prompts]
+    kw = dict(n_ctx=2048, n_threads=args.threads, n_threads_batch=args.threads, n_batch=512, seed=0, verbose=False)
+    llm = Llama(model_path=str(model_path()), **kw)
+    gens = {name: LookupGenerator(llm, **pol) for name, pol in POLICIES.items()}
+    full_vocab = Llama(model_path=str(model_path()), vocab_only=True, verbose=False)
+    path, keep = pruned_model(model_path(), full_vocab.tokenize(vocabulary_text(), add_bos=True, special=False))
+    small = Llama(model_path=str(path), **kw)
+    gens["lookup_pruned"] = LookupGenerator(small, vocab=PrunedVocabulary(full_vocab, keep))
+    for gen in (gens["plain"], gens["lookup_pruned"]):
+        gen.generate(prompts[-1], 64)  # fill the static prefix of each context
+    tokenized = {name: [gen.vocab.tokenize(p.encode("utf-8"), add_bos=True, special=False) for p in prompts]
+                 for name, gen in gens.items()}
     lat = {n: [] for n in gens}
     passes = {n: [] for n in gens}
     rows = {n: [] for n in gens}
@@ -77,7 +86,7 @@ def main() -> None:
             for name, gen in gens.items():
                 # as in training, only what this prompt shares with the previous one is cached (the KV
                 # cache holds this prompt after the previous policy's call: claim only the shared part)
-                gen.cached = list(tokenized[i - 1])
+                gen.cached = list(tokenized[name][i - 1])
                 gen.passes = gen.rows = 0
                 t0 = time.perf_counter()
                 text, _, _ = gen.generate(prompt, 64)
@@ -87,6 +96,8 @@ def main() -> None:
                 if rep == 0:
                     answers[name].append(text)
     llm.close()
+    small.close()
+    full_vocab.close()
     result = {}
     print(f"{len(prompts)} scenes x {args.repeats} repeats, {args.threads} threads, template {args.template}")
     print("| policy | latency p50 / p95 (s) | passes / answer | logits rows / answer | equal to plain greedy |")

@@ -149,5 +149,14 @@ def test_factory_scopes_the_cache_key_and_places_the_cache(tmp_path):
     embedded = build_proposer(load_proposer_config("embedded"), tmp_path / "emb")
     name, size = embedded.cache_scope["weights"].rsplit(":", 1)
     assert name.endswith(".gguf") and int(size) > 100_000_000  # the weights file names the embedded model
-    for prop in (greedy, sampled, embedded):
+    # greedy answers from the pruned-vocabulary copy are cached apart from the full model's
+    assert embedded.cache_scope["vocab"].startswith("pruned:")
+    full_cfg = load_proposer_config("embedded")
+    full_cfg["embedded"] = {**full_cfg["embedded"], "pruned_vocab": False}
+    full = build_proposer(full_cfg, tmp_path / "emb_full")
+    assert "vocab" not in full.cache_scope and full.cache_scope["weights"] == embedded.cache_scope["weights"]
+    bad = {**full_cfg, "embedded": {**full_cfg["embedded"], "prune": True}}
+    with pytest.raises(ValueError, match="unknown embedded option"):
+        build_proposer(bad, tmp_path / "emb_bad")
+    for prop in (greedy, sampled, embedded, full):
         prop.close()

@@ -1,5 +1,5 @@
 # Embedded default: Gemma 3 270M in-process (llama-cpp-python) through litellm's custom provider.
-# No key, no server. Greedy decoding with prompt-lookup drafting; the compact prompt.
+# No key, no server. Greedy decoding with prompt-lookup drafting over a pruned vocabulary; the compact prompt.
 kind: llm
 model: embedded/gemma-3-270m
 api_base: null
@@ -18,3 +18,4 @@ embedded:
   n_threads: 2
   n_ctx: 2048
   prompt_lookup: true
+  pruned_vocab: true       # greedy answers from a copy whose vocabulary keeps only our prompts' tokens (guidance/pruned_vocab.py)

@@ -16,6 +16,7 @@ vocabulary, so the default relies on the strict parser instead.
 from __future__ import annotations
 
 import atexit
+import logging
 import os
 import threading
 import time
@@ -23,6 +24,7 @@ from pathlib import Path
 
 from prompted_explore.guidance.backends import import_litellm
 
+log = logging.getLogger(__name__)
 PROVIDER = "embedded"
 MODEL = "gemma-3-270m"
 _registered: dict = {}
@@ -62,33 +64,76 @@ def thread_share(n_threads: int) -> int:
     return max(1, min(n_threads, cpus // max(1, jobs)))
 
 
-def make_handler(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = True, seed: int = 0):
-    """A litellm CustomLLM that runs the GGUF in-process (loaded on first use)."""
+def _load(path: Path, n_ctx: int, n_threads: int, seed: int):
+    from llama_cpp import Llama
+
+    threads = thread_share(n_threads)
+    # n_threads_batch too: llama-cpp-python defaults it to every CPU, and prompt evaluation and our
+    # drafted batches run on it (measured: two sweep jobs left at the default made ~4 proposals/min
+    # each, their OpenMP threads spinning on each other's cores)
+    return Llama(model_path=str(path), n_ctx=n_ctx, n_threads=threads, n_threads_batch=threads, n_batch=512,
+                 seed=seed, verbose=False)
+
+
+def make_handler(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = True, seed: int = 0,
+                 pruned_vocab: bool = True):
+    """A litellm CustomLLM that runs the GGUF in-process (loaded on first use).
+
+    Greedy answers come from the pruned-vocabulary copy of the model (:mod:`pruned_vocab`) when
+    ``pruned_vocab`` and ``prompt_lookup`` are on; the full model is loaded only for a prompt with a
+    token outside that vocabulary, for sampling and for grammar-constrained decoding."""
     litellm = import_litellm()
     from litellm import CustomLLM
 
     class EmbeddedLlama(CustomLLM):
         def __init__(self) -> None:
             super().__init__()
-            self._llm = None
+            self._llm = None  # the full model and its generator
             self._lookup = None
+            self._pruned = None  # (model, generator) over the pruned vocabulary
             self._grammars: dict = {}
             self._call_lock = threading.Lock()
+            self.outside_vocab_calls = 0
 
         def _model(self):
             if self._llm is None:
-                from llama_cpp import Llama
-
                 from prompted_explore.guidance.lookup_decoding import LookupGenerator
 
-                threads = thread_share(n_threads)
-                # n_threads_batch too: llama-cpp-python defaults it to every CPU, and prompt evaluation and
-                # our drafted batches run on it (measured: two sweep jobs left at the default made ~4
-                # proposals/min each, their OpenMP threads spinning on each other's cores)
-                self._llm = Llama(model_path=str(model_path()), n_ctx=n_ctx, n_threads=threads, n_threads_batch=threads,
-                                  n_batch=512, seed=seed, verbose=False)
+                self._llm = _load(model_path(), n_ctx, n_threads, seed)
                 self._lookup = LookupGenerator(self._llm)
             return self._llm
+
+        def _pruned_generator(self):
+            if self._pruned is None:
+                from llama_cpp import Llama
+
+                from prompted_explore.guidance import pruned_vocab
+                from prompted_explore.guidance.lookup_decoding import LookupGenerator
+                from prompted_explore.guidance.prompt import vocabulary_text
+
+                src = model_path()
+                full_vocab = Llama(model_path=str(src), vocab_only=True, verbose=False)
+                covered = full_vocab.tokenize(vocabulary_text(), add_bos=True, special=False)
+                path, keep = pruned_vocab.pruned_model(src, covered)
+                llm = _load(path, n_ctx, n_threads, seed)
+                vocab = pruned_vocab.PrunedVocabulary(full_vocab, keep)
+                self._pruned = (llm, LookupGenerator(llm, vocab=vocab), full_vocab)
+            return self._pruned[1]
+
+        def _greedy(self, prompt: str, max_tokens: int) -> tuple[str, int, int]:
+            if pruned_vocab:
+                from prompted_explore.guidance.pruned_vocab import OutsideVocabulary
+
+                try:
+                    return self._pruned_generator().generate(prompt, max_tokens, stop="\n")
+                except OutsideVocabulary:
+                    self.outside_vocab_calls += 1
+                    if self.outside_vocab_calls == 1:
+                        log.warning("embedded model: the prompt has tokens outside the pruned vocabulary; the full "
+                                    "model answers such prompts (slower). Add the prompt's words to a template "
+                                    "under conf/prompt/ or prompt.RENDERER_PHRASES to keep them fast.")
+            self._model()
+            return self._lookup.generate(prompt, max_tokens, stop="\n")
 
         def _grammar(self, schema: dict):
             import json
@@ -114,13 +159,13 @@ def make_handler(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = Tr
             max_tokens = int(params.get("max_tokens") or 64)
             prompt = flatten(messages)
             with self._call_lock:  # one llama context: calls are serialised
-                llm = self._model()
                 t0 = time.perf_counter()
                 if prompt_lookup and grammar is None and temperature == 0.0 and stops in ([], ["\n"]):
-                    text, n_in, n_out = self._lookup.generate(prompt, max_tokens, stop="\n")
+                    text, n_in, n_out = self._greedy(prompt, max_tokens)
                     usage = {"prompt_tokens": n_in, "completion_tokens": n_out, "total_tokens": n_in + n_out}
                     finish = "stop"
                 else:
+                    llm = self._model()
                     self._lookup.invalidate()  # llama-cpp-python manages the KV cache on this path
                     llm.reset()
                     out = llm.create_completion(
@@ -150,18 +195,24 @@ def _close_all() -> None:
         if llm is not None:
             llm.close()
             handler._llm = None
+        pruned = getattr(handler, "_pruned", None)
+        if pruned is not None:
+            pruned[0].close()
+            pruned[2].close()
+            handler._pruned = None
 
 
 atexit.register(_close_all)
 
 
-def register(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = True, seed: int = 0):
+def register(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = True, seed: int = 0,
+             pruned_vocab: bool = True):
     """Register the provider with litellm (idempotent per configuration); local models cost 0."""
     litellm = import_litellm()
-    key = (n_threads, n_ctx, prompt_lookup, seed)
+    key = (n_threads, n_ctx, prompt_lookup, seed, pruned_vocab)
     with _lock:
         if key not in _registered:
-            _registered[key] = make_handler(n_threads, n_ctx, prompt_lookup, seed)
+            _registered[key] = make_handler(n_threads, n_ctx, prompt_lookup, seed, pruned_vocab)
         handler = _registered[key]
         others = [p for p in (litellm.custom_provider_map or []) if p.get("provider") != PROVIDER]
         litellm.custom_provider_map = [*others, {"provider": PROVIDER, "custom_handler": handler}]

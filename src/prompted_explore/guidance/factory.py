@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 from pathlib import Path
 
 from prompted_explore.guidance.proposers import BaseProposer, HeuristicProposer, LLMProposer, RandomProposer
@@ -47,9 +48,21 @@ def build_proposer(cfg: dict, output_dir: str | Path | None = None, seed: int = 
         scope["weights"] = f"{weights.name}:{weights.stat().st_size}"
 
         emb = cfg.get("embedded") or {}
+        unknown_emb = set(emb) - {"n_threads", "n_ctx", "prompt_lookup", "pruned_vocab"}
+        if unknown_emb:
+            raise ValueError(f"unknown embedded option(s) {sorted(unknown_emb)}")
+        prompt_lookup, pruned = bool(emb.get("prompt_lookup", True)), bool(emb.get("pruned_vocab", True))
+        if prompt_lookup and pruned and temperature == 0.0:
+            # greedy answers come from the pruned-vocabulary model: its own cache entries, named by the
+            # text its vocabulary is built from
+            from prompted_explore.guidance.prompt import vocabulary_text
+            from prompted_explore.guidance.pruned_vocab import FORMAT_VERSION
+
+            digest = hashlib.sha256(vocabulary_text() + f"v{FORMAT_VERSION}".encode()).hexdigest()[:12]
+            scope["vocab"] = f"pruned:{digest}"
         embedded.register(
             n_threads=int(emb.get("n_threads", 2)), n_ctx=int(emb.get("n_ctx", 2048)),
-            prompt_lookup=bool(emb.get("prompt_lookup", True)), seed=seed,
+            prompt_lookup=prompt_lookup, seed=seed, pruned_vocab=pruned,
         )
     backend = LiteLLMBackend(
         model=model,

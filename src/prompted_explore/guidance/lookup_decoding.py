@@ -38,8 +38,9 @@ def _occurrences(arr: np.ndarray, size: int) -> np.ndarray:
 
 
 class LookupGenerator:
-    def __init__(self, llm, ngram: int = 4, max_draft: int = 48, opening_ngram: int = 3) -> None:
-        self.llm = llm
+    def __init__(self, llm, ngram: int = 4, max_draft: int = 48, opening_ngram: int = 3, vocab=None) -> None:
+        self.llm = llm  # computes: its context, batch and logits
+        self.vocab = vocab if vocab is not None else llm  # tokenises (a PrunedVocabulary maps ids)
         self.ngram = ngram
         self.max_draft = max_draft
         self.opening_ngram = opening_ngram
@@ -101,18 +102,19 @@ class LookupGenerator:
         return []
 
     def _until_stop(self, draft: list[int], stop: bytes) -> list[int]:
-        eos = self.llm.token_eos()
+        eos = self.vocab.token_eos()
         for i, tok in enumerate(draft):
-            if tok == eos or stop in self.llm.detokenize([tok]):
+            if tok == eos or stop in self.vocab.detokenize([tok]):
                 return draft[:i]
         return draft
 
     def generate(self, prompt: str, max_tokens: int, stop: str = "\n") -> tuple[str, int, int]:
         """Greedy continuation of ``prompt`` up to ``stop`` (excluded); returns (text, n_prompt, n_out)."""
         llm = self.llm
+        vocab = self.vocab
         stop_b = stop.encode()
-        eos = llm.token_eos()
-        tokens = llm.tokenize(prompt.encode("utf-8"), add_bos=True, special=False)
+        eos = vocab.token_eos()
+        tokens = vocab.tokenize(prompt.encode("utf-8"), add_bos=True, special=False)
         common = 0
         for a, b in zip(self.cached, tokens):
             if a != b:
@@ -135,7 +137,7 @@ class LookupGenerator:
             pos += accepted
             llm._ctx.kv_cache_seq_rm(-1, pos, -1)  # drop the rejected part of the draft
             nxt = int(preds[accepted])
-            if len(out) >= max_tokens or nxt == eos or (stop_b in llm.detokenize([nxt]) and out):
+            if len(out) >= max_tokens or nxt == eos or (stop_b in vocab.detokenize([nxt]) and out):
                 break
             out.append(nxt)
             ctx.append(nxt)
@@ -146,4 +148,4 @@ class LookupGenerator:
             logits = self._decode([nxt, *draft], pos, n_logits=len(draft) + 1)
             pos += 1
         self.cached = ctx[:pos]
-        return llm.detokenize(out).decode("utf-8", errors="ignore"), len(tokens), len(out)
+        return vocab.detokenize(out).decode("utf-8", errors="ignore"), len(tokens), len(out)

@@ -60,6 +60,22 @@ def render_full(ab: dict) -> str:
 
 RENDERERS: dict[str, Callable[[dict], str]] = {"compact": render_compact, "full": render_full}
 
+# The words the renderers write besides numbers and the templates' own text, in context; the embedded
+# model's pruned vocabulary (guidance.pruned_vocab) keeps their tokens. A scene with a token outside
+# it still works (the full model answers that call), only slower. tests/test_pruned_vocab.py checks
+# that real scenes stay inside.
+RENDERER_PHRASES = (
+    "target: gone\n",
+    "blocked sides 4/4, last none\nlast grasp held\nlast grasp failed\nlast push moved\nlast push missed\n",
+    "grasp free: {}\ngrasp blocked: {}\npush: none\n",
+)
+
+
+def vocabulary_text() -> bytes:
+    """Every text our prompts are made of: all templates under conf/prompt/ and the renderers' words."""
+    parts = [f.read_bytes() for f in sorted(PROMPT_DIR.glob("*.yaml"))]
+    return b"\n".join(parts + [p.encode() for p in RENDERER_PHRASES])
+
 
 @dataclass(frozen=True)
 class PromptTemplate:

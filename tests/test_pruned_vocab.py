@@ -1,0 +1,106 @@
+"""The pruned-vocabulary copy of the embedded model: what it keeps, that the file is a byte-exact row
+subset, that real scenes stay inside it and get the full model's answers, and that a prompt outside it
+falls back to the full model through the litellm provider."""
+
+import numpy as np
+import pytest
+
+from prompted_explore.envs.scene import LEVELS
+from prompted_explore.guidance import pruned_vocab as pv
+from prompted_explore.guidance.embedded import flatten, model_path
+from prompted_explore.guidance.lookup_decoding import LookupGenerator
+from prompted_explore.guidance.prompt import PromptTemplate, vocabulary_text
+
+
+def test_kept_ids_are_specials_numeric_tokens_and_the_covered_ones():
+    tokens = ["<pad>", "▁the", "12", '":', "▁grasp", "x", "▁-0", "é"]
+    types = np.array([3, 1, 1, 1, 1, 1, 1, 1])
+    keep = pv.kept_token_ids(tokens, types, covered=[4])
+    assert keep.tolist() == [0, 2, 3, 4, 6]  # not "▁the", "x" (letters, not covered) or "é"
+
+
+@pytest.fixture(scope="module")
+def full_vocab():
+    from llama_cpp import Llama
+
+    v = Llama(model_path=str(model_path()), vocab_only=True, verbose=False)
+    yield v
+    v.close()
+
+
+@pytest.fixture(scope="module")
+def pruned(full_vocab):
+    covered = full_vocab.tokenize(vocabulary_text(), add_bos=True, special=False)
+    return pv.pruned_model(model_path(), covered)
+
+
+def test_pruned_file_is_a_row_subset_with_remapped_special_ids(pruned):
+    import gguf
+
+    path, keep = pruned
+    src, dst = gguf.GGUFReader(str(model_path())), gguf.GGUFReader(str(path))
+    src_emb = next(t for t in src.tensors if t.name == "token_embd.weight").data
+    dst_emb = next(t for t in dst.tensors if t.name == "token_embd.weight").data
+    assert dst_emb.shape == (len(keep), src_emb.shape[1])
+    pick = np.linspace(0, len(keep) - 1, 50).astype(int)
+    assert np.array_equal(np.asarray(dst_emb[pick]), np.asarray(src_emb[keep[pick]]))
+    src_tokens = src.fields["tokenizer.ggml.tokens"].contents()
+    dst_tokens = dst.fields["tokenizer.ggml.tokens"].contents()
+    assert dst_tokens == [src_tokens[i] for i in keep]
+    for key in ("bos", "eos", "unknown", "padding"):
+        field = f"tokenizer.ggml.{key}_token_id"
+        assert dst_tokens[dst.fields[field].contents()] == src_tokens[src.fields[field].contents()]
+    other = [t.name for t in src.tensors if t.name != "token_embd.weight"]
+    assert other == [t.name for t in dst.tensors if t.name != "token_embd.weight"]
+    assert len(keep) < 20_000 < len(src_tokens)
+
+
+@pytest.fixture(scope="module")
+def models(pruned, full_vocab):
+    from llama_cpp import Llama
+
+    path, keep = pruned
+    kw = dict(n_ctx=2048, n_threads=2, n_threads_batch=2, n_batch=512, seed=0, verbose=False)
+    small, big = Llama(model_path=str(path), **kw), Llama(model_path=str(model_path()), **kw)
+    yield small, big, pv.PrunedVocabulary(full_vocab, keep)
+    small.close()
+    big.close()
+
+
+def test_real_scenes_stay_inside_and_get_the_full_models_answers(models, env):
+    small, big, vocab = models
+    tpl = PromptTemplate.load("compact_v1")
+    prompts = [flatten(tpl.messages(env.reset(seed=40 + i, options={"occlusion": lv})[1]["abstraction"]))
+               for lv in LEVELS for i in range(3)]
+    g_small, g_big = LookupGenerator(small, vocab=vocab), LookupGenerator(big)
+    equal = 0
+    for p in prompts:
+        got, n_in, _ = g_small.generate(p, 64)  # raises OutsideVocabulary if a scene leaves the vocabulary
+        want, n_in_full, _ = g_big.generate(p, 64)
+        assert n_in == n_in_full  # the same tokens, mapped
+        equal += got == want
+        assert got.strip().startswith('{"u":')
+    # equal unless the full model's choice is outside the kept set (or a float near-tie flips)
+    assert equal >= len(prompts) - 1
+
+
+def test_a_prompt_outside_the_vocabulary_is_refused_before_touching_the_cache(models):
+    small, _, vocab = models
+    g = LookupGenerator(small, vocab=vocab)
+    with pytest.raises(pv.OutsideVocabulary):
+        g.generate("The quick brown fox jumps over the lazy dog:", 8)
+    assert g.cached == []
+
+
+def test_provider_falls_back_to_the_full_model_outside_the_vocabulary(caplog):
+    from prompted_explore.guidance import embedded
+
+    litellm = embedded.import_litellm()
+    handler = embedded.register(n_threads=2, n_ctx=2048, prompt_lookup=True, seed=0, pruned_vocab=True)
+    before = handler.outside_vocab_calls
+    msgs = [{"role": "user", "content": "Name of a big grey animal with a trunk: the"}]
+    out = litellm.completion(model="embedded/gemma-3-270m", messages=msgs, temperature=0.0, max_tokens=6,
+                             stop=["\n"], timeout=30)
+    assert handler.outside_vocab_calls == before + 1
+    assert handler._llm is not None  # the full model answered
+    assert isinstance(out.choices[0].message.content, str) and out.usage.completion_tokens >= 1
