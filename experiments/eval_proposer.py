@@ -4,7 +4,7 @@
     python experiments/eval_proposer.py --proposers gpt-4o-mini            # needs OPENAI_API_KEY
     python experiments/eval_proposer.py --proposers openai/local --api-base http://127.0.0.1:8011/v1
 
-A name is a config in conf/proposer/ (random, heuristic, embedded, gpt4o_mini, openai_compatible)
+A name is a config in conf/proposer/ (random, heuristic, embedded, embedded_full_vocab, gpt4o_mini, ...)
 or any litellm model string. For each scene: one proposal; JSON-valid (the answer satisfies the
 output contract), validator-pass, then the valid proposal is executed once: a grasp counts if the
 target is held and lifted, a push if it widens the target's free gap (the room of its best closing
@@ -29,7 +29,7 @@ from prompted_explore.envs.primitive_schema import primitive_to_action
 from prompted_explore.envs.scene import LEVELS
 from prompted_explore.guidance.factory import build_proposer, load_proposer_config
 
-CONFIGS = {"random", "heuristic", "embedded", "embedded_json_schema", "gpt4o_mini", "openai_compatible"}
+CONFIGS = {p.stem for p in (Path(__file__).resolve().parents[1] / "conf" / "proposer").glob("*.yaml")}
 
 
 def free_gap(ab: dict) -> float:

@@ -6,7 +6,9 @@ model (``model="embedded/gemma-3-270m"``).
 Latency levers, measured in ``experiments/eval_proposer.py``: the static prompt prefix stays in
 llama.cpp's KV cache between calls (only the scene is evaluated), and greedy answers use
 prompt-lookup drafting (:mod:`lookup_decoding`), which verifies the tokens the model copies from the
-prompt several per forward pass and returns exactly the greedy answer. JSON-schema constrained
+prompt several per forward pass and returns the greedy answer, on a copy of the model whose vocabulary
+keeps only the tokens our prompts and answers use (:mod:`pruned_vocab`; p50 0.23 s against 0.35 s
+on the full 262k-token vocabulary, README). JSON-schema constrained
 decoding (a llama.cpp grammar built from the contract's schema) is used when the request carries
 ``response_format`` with a schema (proposer config ``response_format: json_schema``); it samples
 token by token through llama-cpp-python and costs ~40 ms per generated token over Gemma's 262k

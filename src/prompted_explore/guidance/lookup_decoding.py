@@ -7,9 +7,11 @@ plain greedy decoding produces — only faster — up to llama.cpp's float round
 the batch shape (measured, ``experiments/bench_lookup.py --per-level 30``: 88 of 90 answers equal to
 plain greedy decoding; the first drafting policy 89 of 90).
 
-What a forward pass costs here (Gemma 3 270M, 2 threads; ``experiments/bench_lookup.py``): ~15 ms
-per pass whatever its size (reading the 262k-way output layer), ~2.5 ms per token and ~2.7 ms more
-per token whose logits are needed. So the draft policy minimises passes and wasted logits rows:
+What a forward pass costs here (Gemma 3 270M on its full vocabulary, 2 threads;
+``experiments/bench_lookup.py``): ~15 ms per pass whatever its size (reading the 262k-way output
+layer), ~2.5 ms per token and ~2.7 ms more per token whose logits are needed (the pruned vocabulary,
+:mod:`pruned_vocab`, removes most of the output layer's share). So the draft policy minimises passes
+and wasted logits rows:
 
 - the *opening* draft is verified in the same pass that evaluates the new part of the prompt: the
   tokens that every earlier occurrence of the prompt's last three tokens continued with — for a
