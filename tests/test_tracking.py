@@ -1,0 +1,18 @@
+"""Config flattening for MLflow params: secrets masked, everything else (token budgets included) kept."""
+
+from prompted_explore.tracking.mlflow_store import flatten
+
+
+def test_secrets_are_masked_and_token_counts_are_not():
+    cfg = {
+        "proposer": {"api_key": "sk-123", "api_key_env": "OPENAI_API_KEY", "max_tokens": 64, "hf_token": "hf_x",
+                     "embedded": {"n_ctx": 2048}, "tokenizer": "spm"},
+        "logger": {"password": "pw-777", "client_secret": "cs-888", "apiKey": "k2-999", "token": ""},
+    }
+    flat = flatten(cfg)
+    for key in ("proposer.api_key", "proposer.hf_token", "logger.password", "logger.client_secret", "logger.apiKey"):
+        assert flat[key] == "***", key
+    assert flat["proposer.api_key_env"] == "OPENAI_API_KEY"  # names a variable, not its value
+    assert flat["proposer.max_tokens"] == "64" and flat["proposer.tokenizer"] == "spm"
+    assert flat["proposer.embedded.n_ctx"] == "2048" and flat["logger.token"] == ""
+    assert all(v not in str(flat) for v in ("sk-123", "hf_x", "pw-777", "cs-888", "k2-999"))
