@@ -104,3 +104,15 @@ def test_provider_falls_back_to_the_full_model_outside_the_vocabulary(caplog):
     assert handler.outside_vocab_calls == before + 1
     assert handler._llm is not None  # the full model answered
     assert isinstance(out.choices[0].message.content, str) and out.usage.completion_tokens >= 1
+
+
+def test_cached_files_are_named_by_the_covered_set(tmp_path, monkeypatch, pruned, full_vocab):
+    path, _ = pruned
+    covered = full_vocab.tokenize(vocabulary_text(), add_bos=True, special=False)
+    assert pv.cache_paths(model_path(), np.asarray(covered))[0] == path and ".pruned-" in path.name
+    monkeypatch.setenv(pv.CACHE_DIR_ENV, str(tmp_path))
+    a = pv.cache_paths(model_path(), np.array([5, 7]))
+    assert a == pv.cache_paths(model_path(), np.array([7, 5, 5]))  # a set: order and repeats do not matter
+    other = pv.cache_paths(model_path(), np.array([5, 8]))
+    assert a[0].parent == tmp_path and a[0].name.endswith(".gguf") and a[1].name.endswith(".keep.npy")
+    assert a[0] != other[0] and a[1] != other[1]

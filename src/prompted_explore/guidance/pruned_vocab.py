@@ -108,18 +108,23 @@ def cache_dir() -> Path:
     return Path(os.environ.get(CACHE_DIR_ENV) or Path.home() / ".cache" / "prompted_explore")
 
 
+def cache_paths(src: Path, covered: np.ndarray) -> tuple[Path, Path]:
+    """Where the pruned file and its kept ids live: named by the source file and the covered set."""
+    h = hashlib.sha256(f"v{FORMAT_VERSION}:{src.name}:{src.stat().st_size}:".encode())
+    h.update(np.unique(np.asarray(covered, dtype=np.int64)).tobytes())
+    stem = f"{src.stem}.pruned-{h.hexdigest()[:12]}"
+    return cache_dir() / f"{stem}.gguf", cache_dir() / f"{stem}.keep.npy"
+
+
 def pruned_model(src: Path, covered: Iterable[int]) -> tuple[Path, np.ndarray]:
     """The pruned copy of ``src`` keeping ``covered`` (and the numeric tokens), and its kept ids.
 
     Built once per (file, covered set), atomically (concurrent sweep jobs may race), then reused."""
     covered = np.unique(np.fromiter(covered, dtype=np.int64))
-    h = hashlib.sha256(f"v{FORMAT_VERSION}:{src.name}:{src.stat().st_size}:".encode())
-    h.update(covered.tobytes())
-    base = cache_dir() / f"{src.stem}.pruned-{h.hexdigest()[:12]}"
-    gguf_path, keep_path = base.with_suffix(".gguf"), base.with_suffix(".keep.npy")
+    gguf_path, keep_path = cache_paths(src, covered)
     if gguf_path.exists() and keep_path.exists():
         return gguf_path, np.load(keep_path)
-    base.parent.mkdir(parents=True, exist_ok=True)
+    gguf_path.parent.mkdir(parents=True, exist_ok=True)
     tokens, types = vocabulary(src)
     keep = kept_token_ids(tokens, types, covered)
     build_pruned_gguf(src, gguf_path, keep)
