@@ -33,7 +33,7 @@ from prompted_explore.envs.scene import LEVELS
 from prompted_explore.guidance.embedded import flatten, model_path
 from prompted_explore.guidance.lookup_decoding import LookupGenerator
 from prompted_explore.guidance.prompt import PromptTemplate, vocabulary_text
-from prompted_explore.guidance.pruned_vocab import PrunedVocabulary, pruned_model
+from prompted_explore.guidance.pruned_vocab import prepare
 
 POLICIES = {
     "plain": dict(max_draft=0, opening_ngram=0),
@@ -69,10 +69,9 @@ def main() -> None:
     kw = dict(n_ctx=2048, n_threads=args.threads, n_threads_batch=args.threads, n_batch=512, seed=0, verbose=False)
     llm = Llama(model_path=str(model_path()), **kw)
     gens = {name: LookupGenerator(llm, **pol) for name, pol in POLICIES.items()}
-    full_vocab = Llama(model_path=str(model_path()), vocab_only=True, verbose=False)
-    path, keep = pruned_model(model_path(), full_vocab.tokenize(vocabulary_text(), add_bos=True, special=False))
+    path, vocab = prepare(model_path(), vocabulary_text())
     small = Llama(model_path=str(path), **kw)
-    gens["lookup_pruned"] = LookupGenerator(small, vocab=PrunedVocabulary(full_vocab, keep))
+    gens["lookup_pruned"] = LookupGenerator(small, vocab=vocab)
     for gen in (gens["plain"], gens["lookup_pruned"]):
         gen.generate(prompts[-1], 64)  # fill the static prefix of each context
     tokenized = {name: [gen.vocab.tokenize(p.encode("utf-8"), add_bos=True, special=False) for p in prompts]
@@ -97,7 +96,7 @@ def main() -> None:
                     answers[name].append(text)
     llm.close()
     small.close()
-    full_vocab.close()
+    vocab.close()
     result = {}
     print(f"{len(prompts)} scenes x {args.repeats} repeats, {args.threads} threads, template {args.template}")
     print("| policy | latency p50 / p95 (s) | passes / answer | logits rows / answer | equal to plain greedy |")

@@ -116,3 +116,22 @@ def test_cached_files_are_named_by_the_covered_set(tmp_path, monkeypatch, pruned
     other = pv.cache_paths(model_path(), np.array([5, 8]))
     assert a[0].parent == tmp_path and a[0].name.endswith(".gguf") and a[1].name.endswith(".keep.npy")
     assert a[0] != other[0] and a[1] != other[1]
+
+
+def test_a_pruned_copy_that_cannot_be_prepared_leaves_the_full_model_answering(monkeypatch, caplog):
+    from prompted_explore.guidance import embedded
+
+    def broken(*_a, **_k):
+        raise ValueError("truncated GGUF")
+
+    monkeypatch.setattr(pv, "prepare", broken)
+    handler = embedded.make_handler(n_threads=2, n_ctx=2048, prompt_lookup=True, seed=0, pruned_vocab=True)
+    try:
+        with caplog.at_level("WARNING"):
+            text, n_in, n_out = handler._greedy("Count: 1, 2, 3,", 4)
+        assert handler.pruned_failed and handler._llm is not None and n_in > 0 and n_out >= 1
+        assert "truncated GGUF" in caplog.text and "using the full model" in caplog.text
+        handler._greedy("Count: 4, 5, 6,", 4)  # later calls go straight to the full model
+        assert caplog.text.count("cannot prepare") == 1
+    finally:
+        handler._llm.close()

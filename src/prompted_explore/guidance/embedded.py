@@ -92,10 +92,11 @@ def make_handler(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = Tr
             super().__init__()
             self._llm = None  # the full model and its generator
             self._lookup = None
-            self._pruned = None  # (model, generator) over the pruned vocabulary
+            self._pruned = None  # (model, generator, vocabulary) over the pruned vocabulary
             self._grammars: dict = {}
             self._call_lock = threading.Lock()
             self.outside_vocab_calls = 0
+            self.pruned_failed = False
 
         def _model(self):
             if self._llm is None:
@@ -107,33 +108,34 @@ def make_handler(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = Tr
 
         def _pruned_generator(self):
             if self._pruned is None:
-                from llama_cpp import Llama
-
                 from prompted_explore.guidance import pruned_vocab
                 from prompted_explore.guidance.lookup_decoding import LookupGenerator
                 from prompted_explore.guidance.prompt import vocabulary_text
 
-                src = model_path()
-                full_vocab = Llama(model_path=str(src), vocab_only=True, verbose=False)
-                covered = full_vocab.tokenize(vocabulary_text(), add_bos=True, special=False)
-                path, keep = pruned_vocab.pruned_model(src, covered)
+                path, vocab = pruned_vocab.prepare(model_path(), vocabulary_text())
                 llm = _load(path, n_ctx, n_threads, seed)
-                vocab = pruned_vocab.PrunedVocabulary(full_vocab, keep)
-                self._pruned = (llm, LookupGenerator(llm, vocab=vocab), full_vocab)
+                self._pruned = (llm, LookupGenerator(llm, vocab=vocab), vocab)
             return self._pruned[1]
 
         def _greedy(self, prompt: str, max_tokens: int) -> tuple[str, int, int]:
-            if pruned_vocab:
+            if pruned_vocab and not self.pruned_failed:
                 from prompted_explore.guidance.pruned_vocab import OutsideVocabulary
 
                 try:
-                    return self._pruned_generator().generate(prompt, max_tokens, stop="\n")
-                except OutsideVocabulary:
-                    self.outside_vocab_calls += 1
-                    if self.outside_vocab_calls == 1:
-                        log.warning("embedded model: the prompt has tokens outside the pruned vocabulary; the full "
-                                    "model answers such prompts (slower). Add the prompt's words to a template "
-                                    "under conf/prompt/ or prompt.RENDERER_PHRASES to keep them fast.")
+                    generator = self._pruned_generator()
+                except Exception as err:  # noqa: BLE001 - a broken cache file or an odd GGUF: the full model still works
+                    self.pruned_failed = True
+                    log.warning("embedded model: cannot prepare the pruned-vocabulary copy (%s: %s); using the full "
+                                "model (slower) for the rest of this run", type(err).__name__, err)
+                else:
+                    try:
+                        return generator.generate(prompt, max_tokens, stop="\n")
+                    except OutsideVocabulary:
+                        self.outside_vocab_calls += 1
+                        if self.outside_vocab_calls == 1:
+                            log.warning("embedded model: the prompt has tokens outside the pruned vocabulary; the "
+                                        "full model answers such prompts (slower). Add the prompt's words to a "
+                                        "template under conf/prompt/ or prompt.RENDERER_PHRASES to keep them fast.")
             self._model()
             return self._lookup.generate(prompt, max_tokens, stop="\n")
 

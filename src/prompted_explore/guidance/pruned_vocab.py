@@ -134,6 +134,15 @@ def pruned_model(src: Path, covered: Iterable[int]) -> tuple[Path, np.ndarray]:
     return gguf_path, keep
 
 
+def prepare(src: Path, texts: bytes) -> tuple[Path, PrunedVocabulary]:
+    """The pruned copy of ``src`` covering ``texts`` and its id maps (loads ``src``'s vocabulary only)."""
+    from llama_cpp import Llama
+
+    full = Llama(model_path=str(src), vocab_only=True, verbose=False)
+    path, keep = pruned_model(src, full.tokenize(texts, add_bos=True, special=False))
+    return path, PrunedVocabulary(full, keep)
+
+
 class PrunedVocabulary:
     """Tokenise with the full vocabulary, compute with the pruned model: id maps both ways."""
 
@@ -154,3 +163,6 @@ class PrunedVocabulary:
 
     def token_eos(self) -> int:
         return int(self.to_pruned[self.full.token_eos()])
+
+    def close(self) -> None:
+        self.full.close()
