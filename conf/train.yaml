@@ -12,6 +12,7 @@ defaults:
   - paths: default
   - _self_
   - optional experiment: null
+  - optional calib: null   # a calibration variant (conf/calib/, docs/calibration.md)
   - optional sweep: null
 
 method: llm_sac_shaping

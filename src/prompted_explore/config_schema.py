@@ -62,7 +62,8 @@ class AlgoConf:
     train_freq: int = 1
     gradient_steps: int = 1
     net_arch: list = field(default_factory=lambda: [256, 256])
-    ent_coef: str = "auto"
+    ent_coef: str = "auto"  # "auto", "auto_<init>" or a fixed temperature such as "0.01"
+    target_entropy: str = "auto"  # with an automatic ent_coef: "auto" (-dim A) or a number
     torch_threads: int = 1
     ppo: Optional[PPOConf] = None  # algo=ppo_gate only: the gate's PPO hyperparameters
 
@@ -123,11 +124,13 @@ class TrainConf:
     logger: LoggerConf = field(default_factory=LoggerConf)
     paths: PathsConf = field(default_factory=PathsConf)
     experiment: Optional[Any] = None
+    calib: Optional[Any] = None
     sweep: Optional[Any] = None
     method: str = MISSING
     seed: int = 0
     resume: bool = False  # continue the run in paths.output_dir from its checkpoint (same MLflow run)
     run_name: str = MISSING
+    variant: Optional[str] = None  # the calibration variant (conf/calib/), None for every other run
 
 
 def register() -> None:

@@ -63,10 +63,15 @@ def build_model(cfg: DictConfig, env, mixer):
         "MlpPolicy", env, mixer=mixer, seed=cfg.seed, device="cpu", verbose=0,
         learning_rate=a.learning_rate, buffer_size=a.buffer_size, batch_size=a.batch_size,
         learning_starts=a.learning_starts, gamma=a.gamma, tau=a.tau, train_freq=a.train_freq,
-        gradient_steps=a.gradient_steps, ent_coef=a.ent_coef, policy_kwargs={"net_arch": list(a.net_arch)},
+        gradient_steps=a.gradient_steps, ent_coef=a.ent_coef, target_entropy=_number_or_auto(a.target_entropy),
+        policy_kwargs={"net_arch": list(a.net_arch)},
     )
     attach_mlflow_logger(model)
     return model
+
+
+def _number_or_auto(value: str) -> str | float:
+    return value if str(value) == "auto" else float(value)
 
 
 VOLATILE = ("paths", "logger", "resume", "hydra", "run_name")

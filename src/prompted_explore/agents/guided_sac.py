@@ -48,7 +48,8 @@ class GuidedSAC(SAC):
         abstractions = self.env.env_method("scene_abstraction")
         actions = np.array(action, copy=True)
         for i in range(n_envs):
-            decision = self.mixer.act(self.num_timesteps, abstractions[i], actions[i])
+            encode = _encoder(self.env, i)
+            decision = self.mixer.act(self.num_timesteps, abstractions[i], actions[i], encode)
             self.last_epsilon = decision.epsilon
             self.action_sources[decision.source] += 1
             actions[i] = decision.action
@@ -117,6 +118,11 @@ class GuidedSAC(SAC):
         self.logger.record("train/critic_loss", np.mean(critic_losses))
         if len(ent_coef_losses) > 0:
             self.logger.record("train/ent_coef_loss", np.mean(ent_coef_losses))
+
+
+def _encoder(vec_env, index: int):
+    """Proposal -> action in env ``index``'s action frame (PushGraspEnv.encode_primitive)."""
+    return lambda prim, other: vec_env.env_method("encode_primitive", prim, other, indices=[index])[0]
 
 
 def _descend(optimizer: th.optim.Optimizer, loss: th.Tensor) -> None:

@@ -94,7 +94,8 @@ class GateEnv(gym.Wrapper):
         a = np.array(a, dtype=np.float32).reshape(-1)
         a[0] = 1.0 if choice == 1 else -1.0  # the gate decides the mode; SAC the parameters
         if self.mixer is not None and self.mixer.schedule(self.t) > 0:
-            decision = self.mixer.act(self.t, self.env.unwrapped.scene_abstraction(), a)
+            base = self.env.unwrapped
+            decision = self.mixer.act(self.t, base.scene_abstraction(), a, base.encode_primitive)
             want = "grasp" if choice == 1 else "push"
             prim = getattr(decision.proposal, "primitive", None)
             if decision.source == "llm" and prim is not None and prim.name == want:

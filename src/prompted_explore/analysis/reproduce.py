@@ -42,6 +42,7 @@ PROFILES = {
     "paper": {"budget": "paper", "seeds": [0, 1, 2, 3, 4], "t_guide": [1000, 2500, 10000]},
     "quick": {"budget": "quick", "seeds": [0], "t_guide": [1000]},
 }
+THRESHOLDS = (0.5, 0.7, 0.9)  # the steps-to-success columns runs.csv always carries
 Job = tuple[str, int, tuple[str, ...]]  # (method, seed, extra overrides)
 
 
@@ -155,7 +156,12 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
     keep = [c for c in every.columns if c.startswith(("tags.method", "tags.seed", "tags.config_hash", "metrics.final/",
                                                       "metrics.time_to_success/", "run_id", "start_time", "end_time"))
             or c == "params.guidance.t_guide"]
-    every[keep].to_csv(out / "runs.csv", index=False)
+    table = every[keep].copy()
+    for thr in THRESHOLDS:  # steps to each threshold, empty where a run never reached it
+        col = f"metrics.time_to_success/{thr:g}"
+        if col not in table:
+            table[col] = float("nan")
+    table.to_csv(out / "runs.csv", index=False)
     return written
 
 

@@ -18,16 +18,19 @@ import numpy as np
 import pybullet as p
 
 from prompted_explore.envs.abstraction import scene_abstraction
+from prompted_explore.envs.action_frame import ActionFrame, ActionFrameConfig, TargetPose
 from prompted_explore.envs.observation import (
     HISTORY,
     MAX_BLOCKS,
     OBS_DIM,
     OBS_HIGH,
     OBS_LOW,
+    SCALINGS,
     ActionRecord,
     encode_observation,
+    scale_observation,
 )
-from prompted_explore.envs.primitive_schema import ACTION_DIM, action_to_primitive
+from prompted_explore.envs.primitive_schema import ACTION_DIM, Primitive
 from prompted_explore.envs.primitives import MotionConfig, PrimitiveExecutor
 from prompted_explore.envs.robot import KukaWsg50, RobotConfig
 from prompted_explore.envs.scene import (
@@ -47,6 +50,15 @@ HOME = np.array([0.65, 0.0, 0.25])
 PARKING_Z = -1.0
 
 
+@dataclass(frozen=True)
+class ObservationConfig:
+    scaling: str = "none"  # none | affine (observation.scale_observation)
+
+    def __post_init__(self) -> None:
+        if self.scaling not in SCALINGS:
+            raise ValueError(f"observation.scaling must be one of {SCALINGS}, got {self.scaling!r}")
+
+
 @dataclass
 class EnvConfig:
     """Every knob of the environment, grouped by the module that uses it."""
@@ -57,6 +69,8 @@ class EnvConfig:
     task: TaskConfig = field(default_factory=TaskConfig)
     sampler: SamplerConfig = field(default_factory=SamplerConfig)
     occlusion: OcclusionConfig = field(default_factory=OcclusionConfig)
+    action: ActionFrameConfig = field(default_factory=ActionFrameConfig)
+    observation: ObservationConfig = field(default_factory=ObservationConfig)
     scene_files: tuple[str, ...] = ()  # files or directories; when given, episodes draw from them
     render_width: int = 320
     render_height: int = 240
@@ -78,7 +92,7 @@ def _apply(cfg: EnvConfig, key: str, value: Any) -> None:
     """Apply ``group={...}`` or a shortcut (``max_primitives``, ``occlusion_mix``, ``scene_files``)."""
     from dataclasses import replace
 
-    if key in ("sim", "robot", "motion", "task", "sampler", "occlusion") and isinstance(value, dict):
+    if key in ("sim", "robot", "motion", "task", "sampler", "occlusion", "action", "observation") and isinstance(value, dict):
         current = getattr(cfg, key)
         fields = set(current.__dataclass_fields__)
         unknown = set(value) - fields
@@ -117,6 +131,7 @@ class PushGraspEnv(gym.Env):
         self.robot = KukaWsg50(self.sim, self.cfg.robot)
         self.robot.home(HOME)
         self.executor = PrimitiveExecutor(self.robot, self.cfg.motion)
+        self.frame = ActionFrame(self.cfg.action)
         self.task = PushGraspTask(self.cfg.task)
         self.sampler = SceneSampler(self.cfg.sampler, self.cfg.occlusion)
         self.scenes = self._load_scenes(self.cfg.scene_files)
@@ -222,7 +237,7 @@ class PushGraspEnv(gym.Env):
     def step(self, action):
         if self.scene is None:
             raise RuntimeError("call reset() before step()")
-        prim = action_to_primitive(action)  # raises ValueError on NaN/inf; clips out-of-range values
+        prim = self.frame.to_primitive(action, self.target_pose())  # ValueError on NaN/inf; clips the rest
         outcome = self.executor.execute(prim, self._bodies, [s.size for s in self._specs], self.target_index)
         self._counts["primitives"] += 1
         self._counts["grasps" if prim.name == "grasp" else "pushes"] += 1
@@ -257,6 +272,19 @@ class PushGraspEnv(gym.Env):
             self.render()
         return self._observation(), float(res.reward), res.terminated, res.truncated, info
 
+    # -- action frame ----------------------------------------------------------------------------
+    def target_pose(self) -> TargetPose | None:
+        """The target's pose now: the origin of a ``target`` action frame (None once it is off the table)."""
+        if not self._bodies or self.target_index in self._removed:
+            return None
+        pos, orn = p.getBasePositionAndOrientation(self._bodies[self.target_index], physicsClientId=self.sim.client)
+        return TargetPose(pos[0], pos[1], p.getEulerFromQuaternion(orn)[2])
+
+    def encode_primitive(self, prim: Primitive, other_head: np.ndarray | None = None) -> np.ndarray:
+        """The action that executes the world primitive ``prim`` now, in this env's action frame
+        (how proposals and the heuristic enter the policy's action space)."""
+        return self.frame.to_action(prim, self.target_pose(), other_head)
+
     # -- observation / info ----------------------------------------------------------------------
     def _observation(self) -> np.ndarray:
         cid = self.sim.client
@@ -270,7 +298,8 @@ class PushGraspEnv(gym.Env):
         rows += [None] * (MAX_BLOCKS - len(rows))
         tool, yaw = self.robot.tool_pose()
         progress = self._counts["primitives"] / self.cfg.task.max_primitives
-        return encode_observation(tool, yaw, self.robot.gripper_opening(), rows, list(self._history), progress)
+        obs = encode_observation(tool, yaw, self.robot.gripper_opening(), rows, list(self._history), progress)
+        return scale_observation(obs, self.cfg.observation.scaling)
 
     def scene_abstraction(self) -> dict:
         """xi(s): the structured scene description the LLM prompt is built from."""

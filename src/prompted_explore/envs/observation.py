@@ -13,6 +13,15 @@ Layout of the flat ``float32`` vector (``OBS_DIM`` = 117)::
     [116]     progress: primitives done / T_max
 
 ``decode_observation`` turns a vector back into this structure.
+
+Scaling (``observation.scaling``): ``none`` gives the values above in metres — positions over a 20 x
+40 cm workspace then span a few hundredths of the [-5, 5] box and reach the MLP almost unscaled.
+``affine`` (the default) maps them by a fixed affine map to about [-1, 1]: x by (x - 0.65) / 0.1,
+y by y / 0.2, heights by (z - 0.1) / 0.1 for the tool and z / 0.05 for blocks, sizes by / 0.05; an
+absent block row stays all zeros. ``affine_target`` is ``affine`` with every other block's x, y given
+relative to the target's (by (x - x_target) / 0.1, (y - y_target) / 0.1): with target-relative
+actions the network then reads the clutter in the frame it acts in. A fixed map (not SB3's ``VecNormalize``) keeps the observation a
+pure function of the state: the LLM path, checkpoints and evaluation need no running statistics.
 """
 
 from __future__ import annotations
@@ -33,6 +42,70 @@ OBS_DIM = ROBOT_DIM + MAX_BLOCKS * BLOCK_DIM + HISTORY * HISTORY_DIM + 1
 BLOCKS_AT = ROBOT_DIM
 HISTORY_AT = BLOCKS_AT + MAX_BLOCKS * BLOCK_DIM
 OBS_LOW, OBS_HIGH = -5.0, 5.0
+SCALINGS = ("none", "affine", "affine_target")
+RELATIVE_SCALE = 0.1  # m: neighbour offsets from the target under affine_target
+WORKSPACE_CENTRE_X = 0.65
+
+
+def _affine_maps() -> tuple[np.ndarray, np.ndarray]:
+    """(shift, scale) of the affine scaling: scaled = (obs - shift) / scale where the mask is set."""
+    shift, scale = np.zeros(OBS_DIM), np.ones(OBS_DIM)
+    shift[0:3], scale[0:3] = (WORKSPACE_CENTRE_X, 0.0, 0.1), (0.1, 0.2, 0.1)
+    for i in range(MAX_BLOCKS):
+        row = BLOCKS_AT + i * BLOCK_DIM
+        shift[row + 2], scale[row + 2 : row + 5] = WORKSPACE_CENTRE_X, (0.1, 0.2, 0.05)
+        scale[row + 9 : row + 12] = 0.05
+    return shift, scale
+
+
+_SHIFT, _SCALE = _affine_maps()
+
+
+def _block_present_mask(obs: np.ndarray) -> np.ndarray:
+    """True for entries the affine map touches: the robot's position and the rows of present blocks."""
+    mask = np.zeros(OBS_DIM, dtype=bool)
+    mask[0:3] = True
+    for i in range(MAX_BLOCKS):
+        row = BLOCKS_AT + i * BLOCK_DIM
+        if obs[row] > 0.5:
+            mask[row : row + BLOCK_DIM] = True
+    return mask
+
+
+def scale_observation(obs: np.ndarray, scaling: str) -> np.ndarray:
+    """The observation in the configured scaling (``none`` returns it unchanged)."""
+    if scaling == "none":
+        return obs
+    if scaling not in SCALINGS:
+        raise ValueError(f"observation.scaling must be one of {SCALINGS}, got {scaling!r}")
+    mask = _block_present_mask(obs)
+    out = np.where(mask, (obs - _SHIFT) / _SCALE, obs)
+    if scaling == "affine_target":
+        for row in _neighbour_rows(obs):
+            out[row + 2 : row + 4] = (obs[row + 2 : row + 4] - obs[BLOCKS_AT + 2 : BLOCKS_AT + 4]) / RELATIVE_SCALE
+    return np.clip(out, OBS_LOW, OBS_HIGH).astype(np.float32)
+
+
+def _neighbour_rows(obs: np.ndarray) -> list[int]:
+    """Start indices of the present block rows other than the target's (row 0)."""
+    if obs[BLOCKS_AT] < 0.5:
+        return []
+    return [BLOCKS_AT + i * BLOCK_DIM for i in range(1, MAX_BLOCKS) if obs[BLOCKS_AT + i * BLOCK_DIM] > 0.5]
+
+
+def unscale_observation(obs: np.ndarray, scaling: str) -> np.ndarray:
+    """Inverse of :func:`scale_observation` (within the [-5, 5] box)."""
+    if scaling == "none":
+        return np.asarray(obs)
+    if scaling not in SCALINGS:
+        raise ValueError(f"observation.scaling must be one of {SCALINGS}, got {scaling!r}")
+    obs = np.asarray(obs, dtype=np.float64)
+    mask = _block_present_mask(obs)
+    out = np.where(mask, obs * _SCALE + _SHIFT, obs)
+    if scaling == "affine_target":
+        for row in _neighbour_rows(obs):
+            out[row + 2 : row + 4] = obs[row + 2 : row + 4] * RELATIVE_SCALE + out[BLOCKS_AT + 2 : BLOCKS_AT + 4]
+    return out
 
 
 @dataclass(frozen=True)
@@ -75,11 +148,12 @@ def encode_observation(
     return np.clip(obs, OBS_LOW, OBS_HIGH)
 
 
-def decode_observation(obs: np.ndarray) -> dict:
+def decode_observation(obs: np.ndarray, scaling: str = "none") -> dict:
     """Structured scene from an observation vector (inverse of :func:`encode_observation`)."""
     obs = np.asarray(obs, dtype=np.float64)
     if obs.shape != (OBS_DIM,):
         raise ValueError(f"observation must have shape ({OBS_DIM},), got {obs.shape}")
+    obs = unscale_observation(obs, scaling)
     yaw = 0.5 * math.atan2(obs[4], obs[3])
     blocks = []
     for i in range(MAX_BLOCKS):

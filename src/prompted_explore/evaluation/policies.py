@@ -18,12 +18,15 @@ def random_policy(seed: int) -> Policy:
     return lambda obs, info: rng.uniform(-1.0, 1.0, ACTION_DIM).astype(np.float32)
 
 
-def heuristic_policy() -> Policy:
+def heuristic_policy(encode: Callable = primitive_to_action) -> Policy:
+    """The geometric push-then-grasp rule; ``encode`` writes its primitive in the env's action frame
+    (pass ``env.encode_primitive`` for an env whose frame is not the world's)."""
+
     def act(obs: np.ndarray, info: dict) -> np.ndarray:
         prim = heuristic_primitive(info["abstraction"])
         if prim is None:
             return np.zeros(ACTION_DIM, dtype=np.float32)
-        return primitive_to_action(prim)
+        return encode(prim, None)
 
     return act
 
@@ -47,10 +50,10 @@ def sb3_policy(path: str | Path) -> Policy:
     return lambda obs, info: model.predict(obs, deterministic=True)[0]
 
 
-def make_policy(spec: str, seed: int = 0) -> Policy:
+def make_policy(spec: str, seed: int = 0, encode: Callable = primitive_to_action) -> Policy:
     """``random``, ``heuristic`` or a path to an SB3 ``.zip``."""
     if spec == "random":
         return random_policy(seed)
     if spec == "heuristic":
-        return heuristic_policy()
+        return heuristic_policy(encode)
     return sb3_policy(spec)

@@ -9,15 +9,18 @@ coin comes from the mixer's own seeded generator.
 from __future__ import annotations
 
 from collections import Counter
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from typing import Literal, Protocol
 
 import numpy as np
 
-from prompted_explore.envs.primitive_schema import primitive_to_action
+from prompted_explore.envs.primitive_schema import Primitive, primitive_to_action
 from prompted_explore.guidance.schedule import EpsilonSchedule
 
 Source = Literal["llm", "policy"]
+# world primitive + the policy's unused head -> action in the env's action frame (PushGraspEnv.encode_primitive)
+Encoder = Callable[[Primitive, np.ndarray], np.ndarray]
 
 
 class SupportsPropose(Protocol):
@@ -43,8 +46,9 @@ class EpsilonGreedyMixer:
     def __post_init__(self) -> None:
         self.rng = np.random.default_rng(self.seed)
 
-    def act(self, t: int, abstraction: dict, policy_action: np.ndarray) -> MixDecision:
-        """The action to execute at env step ``t`` and where it came from."""
+    def act(self, t: int, abstraction: dict, policy_action: np.ndarray, encode: Encoder = primitive_to_action) -> MixDecision:
+        """The action to execute at env step ``t`` and where it came from; ``encode`` writes a
+        proposal in the env's action frame (the world frame unless given)."""
         eps = self.schedule(t)
         if eps <= 0.0 or self.rng.random() >= eps:
             self.counts["policy"] += 1
@@ -60,7 +64,7 @@ class EpsilonGreedyMixer:
         # keep the unused head of the policy's action so the stored transition stays a plain action
         pa = np.asarray(policy_action, dtype=np.float32)
         other = pa[5:9] if prim.name == "grasp" else pa[1:5]
-        return MixDecision(primitive_to_action(prim, other_head=other), "llm", eps, True, proposal)
+        return MixDecision(np.asarray(encode(prim, other), dtype=np.float32), "llm", eps, True, proposal)
 
     def state(self) -> dict:
         """RNG and counters, for checkpoints."""

@@ -16,6 +16,17 @@ from omegaconf import DictConfig
 PARENT_ENV = "PROMPTED_EXPLORE_PARENT_RUN_ID"
 
 
+def _tracking_uri(config: DictConfig) -> str:
+    """The sweep's store. The default URI lives under ``${hydra:runtime.cwd}``, which only resolves
+    once Hydra's config is registered: jobs have it, the launching process does not yet."""
+    from hydra.core.hydra_config import HydraConfig
+    from omegaconf import OmegaConf
+
+    if not HydraConfig.initialized():
+        HydraConfig.instance().set_config(config)
+    return OmegaConf.select(config, "logger.tracking_uri")
+
+
 class MLflowSweepCallback(Callback):
     def __init__(self) -> None:
         self.parent_id: str | None = None
@@ -26,7 +37,7 @@ class MLflowSweepCallback(Callback):
         from prompted_explore.tracking.mlflow_store import import_mlflow, prepare_store
 
         mlflow = import_mlflow()
-        uri = OmegaConf.select(config, "logger.tracking_uri")
+        uri = _tracking_uri(config)
         exp_id = prepare_store(uri, config.logger.experiment)
         client = mlflow.tracking.MlflowClient(tracking_uri=uri)
         sweep = OmegaConf.select(config, "hydra.sweeper.params") or {}
@@ -49,7 +60,7 @@ class MLflowSweepCallback(Callback):
 
         from prompted_explore.tracking.mlflow_store import import_mlflow
 
-        client = import_mlflow().tracking.MlflowClient(tracking_uri=OmegaConf.select(config, "logger.tracking_uri"))
+        client = import_mlflow().tracking.MlflowClient(tracking_uri=_tracking_uri(config))
         client.set_terminated(self.parent_id)
         os.environ.pop(PARENT_ENV, None)
         from prompted_explore.guidance.embedded import CONCURRENT_JOBS_ENV

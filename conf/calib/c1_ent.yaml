@@ -1,0 +1,14 @@
+# @package _global_
+# python -m prompted_explore.train budget=calib calib=c1_ent seed=0
+# c0 with a fixed entropy temperature 0.01 (the reward scale is 1)
+defaults:
+  - override /guidance: "off"
+  - override /shaping: push_first_v0
+method: sac_shaping
+variant: c1_ent
+run_name: calib_c1_ent__seed${seed}
+env:
+  action: {frame: world}
+  observation: {scaling: none}
+algo:
+  ent_coef: "0.01"

@@ -1,0 +1,14 @@
+# @package _global_
+# python -m prompted_explore.train budget=calib calib=c2_scale seed=0
+# c1 with the affine observation scaling
+defaults:
+  - override /guidance: "off"
+  - override /shaping: push_first_v0
+method: sac_shaping
+variant: c2_scale
+run_name: calib_c2_scale__seed${seed}
+env:
+  action: {frame: world}
+  observation: {scaling: affine}
+algo:
+  ent_coef: "0.01"

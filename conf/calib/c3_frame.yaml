@@ -1,0 +1,14 @@
+# @package _global_
+# python -m prompted_explore.train budget=calib calib=c3_frame seed=0
+# c1 with target-relative action parameters
+defaults:
+  - override /guidance: "off"
+  - override /shaping: push_first_v0
+method: sac_shaping
+variant: c3_frame
+run_name: calib_c3_frame__seed${seed}
+env:
+  action: {frame: target}
+  observation: {scaling: none}
+algo:
+  ent_coef: "0.01"

@@ -1,0 +1,14 @@
+# @package _global_
+# python -m prompted_explore.train budget=calib calib=c4_frame_scale seed=0
+# c1 with target-relative actions and scaled observations
+defaults:
+  - override /guidance: "off"
+  - override /shaping: push_first_v0
+method: sac_shaping
+variant: c4_frame_scale
+run_name: calib_c4_frame_scale__seed${seed}
+env:
+  action: {frame: target}
+  observation: {scaling: affine}
+algo:
+  ent_coef: "0.01"

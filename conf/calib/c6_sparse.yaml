@@ -1,0 +1,14 @@
+# @package _global_
+# python -m prompted_explore.train budget=calib calib=c6_sparse seed=0
+# c4 with the sparse task reward only (sac_sparse): is there a grasp bias?
+defaults:
+  - override /guidance: "off"
+  - override /shaping: none
+method: sac_sparse
+variant: c6_sparse
+run_name: calib_c6_sparse__seed${seed}
+env:
+  action: {frame: target}
+  observation: {scaling: affine}
+algo:
+  ent_coef: "0.01"

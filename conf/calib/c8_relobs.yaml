@@ -1,0 +1,14 @@
+# @package _global_
+# python -m prompted_explore.train budget=calib calib=c8_relobs seed=0
+# c5 with the clutter observed relative to the target (observation.scaling=affine_target)
+defaults:
+  - override /guidance: "off"
+  - override /shaping: push_first
+method: sac_shaping
+variant: c8_relobs
+run_name: calib_c8_relobs__seed${seed}
+env:
+  action: {frame: target}
+  observation: {scaling: affine_target}
+algo:
+  ent_coef: "0.01"

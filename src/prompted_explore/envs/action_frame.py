@@ -1,0 +1,128 @@
+"""Where an action's positions are measured from: the world, or the target block.
+
+The primitive schema (:mod:`primitive_schema`) fixes *what* is executed — grasp(x, y, z, yaw) and
+push(x, y, direction, length) in world units. The action frame fixes how the policy's [-1, 1] heads
+name those values:
+
+``world`` (the first calibration's setting, kept as ``env=push_grasp_world``)
+    every head maps affinely onto its world range (the whole 20 x 40 cm workspace for a grasp).
+``target`` (the default)
+    grasp x, y are offsets of +-``grasp_radius`` from the target's centre, the grasp yaw is relative
+    to the target's yaw (+-pi/2), push x, y are offsets of +-``push_radius`` from the target's
+    centre; grasp height, push direction and push length keep their world ranges. A head at 0 means
+    "at the target", which is what the object-centric scene abstraction already says to the LLM,
+    and what VPG, Xu et al. and MAPLE do when they ground an action on the object.
+
+Offsets are along the world axes (so the push direction, a world angle, reads the same in both
+frames). A resulting position outside the schema's range is clipped into it, as in the world frame.
+Both directions of the mapping use the same target pose: the env's, at the time of the observation.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+from typing import Literal
+
+import numpy as np
+
+from prompted_explore.envs.geometry import wrap_half
+from prompted_explore.envs.primitive_schema import (
+    ACTION_DIM,
+    GRASP,
+    GRASP_SLICE,
+    PUSH,
+    PUSH_SLICE,
+    Primitive,
+    action_to_primitive,
+    check_finite,
+    primitive_to_action,
+)
+
+FrameKind = Literal["world", "target"]
+
+
+@dataclass(frozen=True)
+class TargetPose:
+    x: float
+    y: float
+    yaw: float
+
+
+@dataclass(frozen=True)
+class ActionFrameConfig:
+    frame: FrameKind = "world"
+    grasp_radius: float = 0.04  # m: grasp centre offsets from the target's centre
+    push_radius: float = 0.12   # m: push start offsets from the target's centre
+
+    def __post_init__(self) -> None:
+        if self.frame not in ("world", "target"):
+            raise ValueError(f"action.frame must be 'world' or 'target', got {self.frame!r}")
+        if self.grasp_radius <= 0 or self.push_radius <= 0:
+            raise ValueError("action.grasp_radius and action.push_radius must be > 0")
+
+
+class ActionFrame:
+    """Maps raw actions to world primitives and back, in the configured frame."""
+
+    def __init__(self, config: ActionFrameConfig | None = None) -> None:
+        self.cfg = config or ActionFrameConfig()
+
+    @property
+    def relative(self) -> bool:
+        return self.cfg.frame == "target"
+
+    def to_primitive(self, action: np.ndarray, target: TargetPose | None) -> Primitive:
+        """The world primitive an action selects (NaN/inf raise ``ValueError``, values are clipped)."""
+        if not self.relative or target is None:
+            return action_to_primitive(action)
+        a = np.clip(check_finite(action), -1.0, 1.0)
+        if (a[0] + 1.0) / 2.0 >= 0.5:
+            g = a[GRASP_SLICE]
+            params = {
+                "x": _clip(GRASP, "x", target.x + g[0] * self.cfg.grasp_radius),
+                "y": _clip(GRASP, "y", target.y + g[1] * self.cfg.grasp_radius),
+                "z": GRASP.spec("z").to_physical(g[2]),
+                "yaw": wrap_half(target.yaw + g[3] * math.pi / 2),
+            }
+            return Primitive("grasp", {k: float(v) for k, v in params.items()})
+        q = a[PUSH_SLICE]
+        params = {
+            "x": _clip(PUSH, "x", target.x + q[0] * self.cfg.push_radius),
+            "y": _clip(PUSH, "y", target.y + q[1] * self.cfg.push_radius),
+            "direction": PUSH.spec("direction").to_physical(q[2]),
+            "length": PUSH.spec("length").to_physical(q[3]),
+        }
+        return Primitive("push", {k: float(v) for k, v in params.items()})
+
+    def to_action(self, prim: Primitive, target: TargetPose | None, other_head: np.ndarray | None = None) -> np.ndarray:
+        """Inverse of :meth:`to_primitive`; values beyond the frame's reach are clipped to [-1, 1]."""
+        if not self.relative or target is None:
+            return primitive_to_action(prim, other_head)
+        a = np.zeros(ACTION_DIM, dtype=np.float32)
+        p = prim.params
+        if prim.name == "grasp":
+            head = [
+                (p["x"] - target.x) / self.cfg.grasp_radius,
+                (p["y"] - target.y) / self.cfg.grasp_radius,
+                GRASP.spec("z").to_normalized(p["z"]),
+                wrap_half(p["yaw"] - target.yaw) / (math.pi / 2),
+            ]
+            a[0], own, other = 1.0, GRASP_SLICE, PUSH_SLICE
+        else:
+            head = [
+                (p["x"] - target.x) / self.cfg.push_radius,
+                (p["y"] - target.y) / self.cfg.push_radius,
+                PUSH.spec("direction").to_normalized(p["direction"]),
+                PUSH.spec("length").to_normalized(p["length"]),
+            ]
+            a[0], own, other = -1.0, PUSH_SLICE, GRASP_SLICE
+        a[own] = np.clip(head, -1.0, 1.0)
+        if other_head is not None:
+            a[other] = other_head
+        return a
+
+
+def _clip(spec, name: str, value: float) -> float:
+    s = spec.spec(name)
+    return float(min(max(value, s.low), s.high))

@@ -1,0 +1,127 @@
+"""The calibrated env options (target-relative action frame, affine observation scaling): the mapping,
+and the physical checks of tests/test_physics.py repeated in the new frame (seeded counts)."""
+
+import math
+
+import numpy as np
+import pytest
+
+from prompted_explore.envs.action_frame import ActionFrame, ActionFrameConfig, TargetPose
+from prompted_explore.envs.env import PushGraspEnv
+from prompted_explore.envs.observation import OBS_DIM, decode_observation, scale_observation, unscale_observation
+from prompted_explore.envs.primitive_schema import GRASP, Primitive
+from prompted_explore.evaluation.policies import heuristic_policy
+from prompted_explore.guidance.heuristic import heuristic_primitive
+
+N = 20
+CALIBRATED = {"action": {"frame": "target"}, "observation": {"scaling": "affine"}}
+
+
+@pytest.fixture(scope="module")
+def tenv():
+    e = PushGraspEnv(config=CALIBRATED)
+    yield e
+    e.close()
+
+
+def _centred_grasp(z: float = 0.025) -> np.ndarray:
+    """A grasp at offset 0 from the target, along the target's own axis (head value 0 = 'at the target')."""
+    a = np.zeros(9, dtype=np.float32)
+    a[0], a[3] = 1.0, GRASP.spec("z").to_normalized(z)
+    return a
+
+
+def test_target_frame_round_trip_and_origin():
+    frame = ActionFrame(ActionFrameConfig(frame="target"))
+    pose = TargetPose(0.66, -0.05, 0.3)
+    rng = np.random.default_rng(0)
+    for _ in range(200):
+        a = rng.uniform(-1, 1, 9).astype(np.float32)
+        prim = frame.to_primitive(a, pose)
+        back = frame.to_action(prim, pose, other_head=a[5:9] if prim.name == "grasp" else a[1:5])
+        assert np.allclose(back, np.where(np.arange(9) == 0, back, a), atol=1e-5), (a, back)
+    g = frame.to_primitive(_centred_grasp(), pose)
+    assert g.name == "grasp" and (g.params["x"], g.params["y"]) == pytest.approx((0.66, -0.05))
+    assert g.params["yaw"] == pytest.approx(0.3)
+    push = Primitive("push", {"x": 0.66 + 0.06, "y": -0.05, "direction": math.pi, "length": 0.05})
+    assert frame.to_action(push, pose)[5] == pytest.approx(0.5)  # 6 cm of a 12 cm reach
+    with pytest.raises(ValueError, match="NaN or inf"):
+        frame.to_primitive(np.full(9, np.nan), pose)
+    with pytest.raises(ValueError, match="action.frame"):
+        ActionFrameConfig(frame="camera")
+
+
+@pytest.mark.parametrize("scaling", ["affine", "affine_target"])
+def test_scaling_is_inverted_and_keeps_absent_rows_zero(scaling):
+    env, world = PushGraspEnv(config={"observation": {"scaling": scaling}}), PushGraspEnv()
+    obs, _ = env.reset(seed=3, options={"occlusion": "high"})
+    metres, _ = world.reset(seed=3, options={"occlusion": "high"})
+    assert np.allclose(unscale_observation(obs, scaling), metres, atol=1e-5)
+    assert np.allclose(scale_observation(metres, scaling), obs, atol=1e-5)
+    assert np.abs(obs[:3]).max() < 3 and np.abs(obs).max() <= 5
+    assert obs.shape == (OBS_DIM,) and env.observation_space.contains(obs)
+    dec, ref = decode_observation(obs, scaling=scaling), decode_observation(metres)
+    assert [b["position"] for b in dec["blocks"]] == [pytest.approx(b["position"], abs=1e-5) for b in ref["blocks"]]
+    present = int(sum(metres[6 + 12 * i] > 0.5 for i in range(8)))
+    assert present < 8 and not obs[6 + 12 * present: 6 + 12 * (present + 1)].any()  # an absent row stays zeros
+    if scaling == "affine_target":  # a neighbour's row holds its offset from the target in 10 cm
+        assert obs[6 + 12 + 2] == pytest.approx((metres[6 + 12 + 2] - metres[6 + 2]) / 0.1, abs=1e-4)
+    env.close()
+    world.close()
+    with pytest.raises(ValueError, match="observation.scaling"):
+        PushGraspEnv(config={"observation": {"scaling": "zscore"}})
+
+
+def test_offset_zero_grasp_in_low_scenes_holds(tenv):
+    ok = 0
+    for i in range(N):
+        tenv.reset(seed=3000 + i, options={"occlusion": "low"})
+        ok += tenv.step(_centred_grasp())[4]["success"]
+    assert ok / N >= 0.9
+
+
+def test_direct_grasp_in_a_high_pocket_fails_in_the_target_frame(tenv):
+    fails = 0
+    for i in range(N):
+        tenv.reset(seed=1000 + i, options={"occlusion": "high"})
+        fails += not tenv.step(_centred_grasp())[4]["success"]
+    assert fails / N >= 0.9
+
+
+def test_heuristic_through_the_target_frame_matches_the_world_frame(tenv):
+    """encode_primitive writes a world primitive in the env's frame: the heuristic's push-then-grasp
+    succeeds as often as in the world frame, episode for episode."""
+    world = PushGraspEnv()
+    policies = {"target": heuristic_policy(tenv.encode_primitive), "world": heuristic_policy()}
+    wins = {"target": 0, "world": 0}
+    for i in range(10):
+        for name, env in (("target", tenv), ("world", world)):
+            _, info = env.reset(seed=2000 + i, options={"occlusion": "high"})
+            for _ in range(3):
+                obs, _, term, trunc, info = env.step(policies[name](None, info))
+                if term or trunc:
+                    break
+            wins[name] += info["success"]
+    world.close()
+    assert wins["target"] >= 6 and abs(wins["target"] - wins["world"]) <= 1
+    _, info = tenv.reset(seed=7, options={"occlusion": "low"})
+    prim = heuristic_primitive(info["abstraction"])
+    executed = tenv.frame.to_primitive(tenv.encode_primitive(prim), tenv.target_pose())
+    for k, v in prim.params.items():
+        assert executed.params[k] == pytest.approx(v, abs=1e-4)
+
+
+def test_calibrated_env_is_deterministic():
+    rng = np.random.default_rng(5)
+    actions = rng.uniform(-1, 1, (5, 9))
+    runs = []
+    for _ in range(2):
+        env = PushGraspEnv(config=CALIBRATED)
+        obs, _ = env.reset(seed=11)
+        seq = [obs]
+        for a in actions:
+            obs, *_ = env.step(a)
+            seq.append(obs)
+        runs.append(np.stack(seq))
+        env.close()
+    assert np.array_equal(runs[0], runs[1])
