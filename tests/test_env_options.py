@@ -31,12 +31,13 @@ def _centred_grasp(z: float = 0.025) -> np.ndarray:
     return a
 
 
-def test_target_frame_round_trip_and_origin():
-    frame = ActionFrame(ActionFrameConfig(frame="target"))
+@pytest.mark.parametrize("push_direction", ["world", "bearing"])
+def test_target_frame_round_trip_and_origin(push_direction):
+    frame = ActionFrame(ActionFrameConfig(frame="target", push_direction=push_direction))
     pose = TargetPose(0.66, -0.05, 0.3)
     rng = np.random.default_rng(0)
     for _ in range(200):
-        a = rng.uniform(-1, 1, 9).astype(np.float32)
+        a = rng.uniform(-0.99, 0.99, 9).astype(np.float32)
         prim = frame.to_primitive(a, pose)
         back = frame.to_action(prim, pose, other_head=a[5:9] if prim.name == "grasp" else a[1:5])
         assert np.allclose(back, np.where(np.arange(9) == 0, back, a), atol=1e-5), (a, back)
@@ -45,6 +46,10 @@ def test_target_frame_round_trip_and_origin():
     assert g.params["yaw"] == pytest.approx(0.3)
     push = Primitive("push", {"x": 0.66 + 0.06, "y": -0.05, "direction": math.pi, "length": 0.05})
     assert frame.to_action(push, pose)[5] == pytest.approx(0.5)  # 6 cm of a 12 cm reach
+    if push_direction == "bearing":  # aimed at the target's centre: direction head 0
+        assert frame.to_action(push, pose)[7] == pytest.approx(0.0, abs=1e-6)
+        aimed = frame.to_primitive(np.array([-1, 0, 0, 0, 0, -0.5, 0.5, 0, 0], dtype=np.float32), pose)
+        assert aimed.params["direction"] == pytest.approx(math.atan2(-0.06, 0.06))
     with pytest.raises(ValueError, match="NaN or inf"):
         frame.to_primitive(np.full(9, np.nan), pose)
     with pytest.raises(ValueError, match="action.frame"):

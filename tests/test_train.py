@@ -219,7 +219,7 @@ def test_gate_needs_its_algo():
     check_consistency(_compose(["experiment=llm_sac_ppo_gate"]))
 
 
-def _sweep(tmp_path, overrides):
+def _sweep(tmp_path, overrides, uri_override=None):
     """A real Hydra multirun on the joblib launcher (2 jobs), into a temporary store; returns its runs."""
     import subprocess
     import sys
@@ -231,7 +231,7 @@ def _sweep(tmp_path, overrides):
             "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={tmp_path}/sweep",
             "budget=quick", "budget.total_steps=120", "budget.eval_every=0", "budget.final_eval_episodes=2",
             "budget.checkpoint_every=0", "algo.learning_starts=50", "algo.batch_size=16", "logger.progress_bar=false",
-            "logger.gif=false", f"logger.tracking_uri={uri}"]
+            "logger.gif=false", uri_override or f"logger.tracking_uri={uri}"]
     done = subprocess.run(args, cwd=tmp_path, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr[-3000:]
     client = mlflow.tracking.MlflowClient(tracking_uri=uri)
@@ -246,6 +246,17 @@ def test_joblib_multirun_lands_children_under_one_parent(tmp_path):
     assert {c.data.tags["mlflow.parentRunId"] for c in children} == {parents[0].info.run_id}
     assert {c.data.tags["seed"] for c in children} == {"0", "1"}
     assert all("final/success_rate" in c.data.metrics for c in children)
+
+
+def test_sweep_parent_resolves_a_store_under_the_project_root(tmp_path):
+    """The default store is sqlite:///${paths.root}/...: ${hydra:runtime.cwd} must resolve in the
+    launching process too, or the sweep gets no parent run and its jobs race on creating the store."""
+    runs = _sweep(tmp_path, ["experiment=sac_sparse", "seed=0,1"],
+                  uri_override="logger.tracking_uri=sqlite:///${paths.root}/mlflow.db")  # cwd is tmp_path
+    parents = [r for r in runs if r.data.tags.get("sweep") == "true"]
+    children = [r for r in runs if r.data.tags.get("mlflow.parentRunId")]
+    assert len(parents) == 1 and len(children) == 2
+    assert all(c.info.status == "FINISHED" for c in children)
 
 
 def test_a_failing_sweep_job_is_recorded_and_the_others_finish(tmp_path):

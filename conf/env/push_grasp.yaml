@@ -17,6 +17,7 @@ action:                   # envs/action_frame.py: where an action's positions ar
   frame: world              # world | target (grasp/push positions as offsets from the target block)
   grasp_radius: 0.04        # m: reach of the grasp-centre offsets (target frame)
   push_radius: 0.12         # m: reach of the push-start offsets (target frame)
+  push_direction: world     # world | bearing (target frame: deviation from the bearing to the target)
 observation:
   scaling: none             # none (metres) | affine (fixed map to ~[-1, 1], envs/observation.py)
 scene_files: []             # files/directories of scene files to draw episodes from instead of sampling

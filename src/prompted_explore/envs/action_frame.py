@@ -13,8 +13,11 @@ name those values:
     "at the target", which is what the object-centric scene abstraction already says to the LLM,
     and what VPG, Xu et al. and MAPLE do when they ground an action on the object.
 
-Offsets are along the world axes (so the push direction, a world angle, reads the same in both
-frames). A resulting position outside the schema's range is clipped into it, as in the world frame.
+Offsets are along the world axes. ``push_direction`` says what the push-direction head is measured
+from: ``world`` (the world angle, as in the world frame) or ``bearing`` (the deviation, +-pi, from
+the bearing of the push start towards the target's centre). With ``bearing`` a head at 0 pushes
+straight at the target — a push through a neighbour towards the target, which is how a pocket is
+cleared (the heuristic's clearing push has deviation 0) — while every direction stays reachable. A resulting position outside the schema's range is clipped into it, as in the world frame.
 Both directions of the mapping use the same target pose: the env's, at the time of the observation.
 """
 
@@ -40,6 +43,7 @@ from prompted_explore.envs.primitive_schema import (
 )
 
 FrameKind = Literal["world", "target"]
+PushDirection = Literal["world", "bearing"]
 
 
 @dataclass(frozen=True)
@@ -54,10 +58,13 @@ class ActionFrameConfig:
     frame: FrameKind = "world"
     grasp_radius: float = 0.04  # m: grasp centre offsets from the target's centre
     push_radius: float = 0.12   # m: push start offsets from the target's centre
+    push_direction: PushDirection = "world"  # target frame: the direction head is a world angle or a bearing
 
     def __post_init__(self) -> None:
         if self.frame not in ("world", "target"):
             raise ValueError(f"action.frame must be 'world' or 'target', got {self.frame!r}")
+        if self.push_direction not in ("world", "bearing"):
+            raise ValueError(f"action.push_direction must be 'world' or 'bearing', got {self.push_direction!r}")
         if self.grasp_radius <= 0 or self.push_radius <= 0:
             raise ValueError("action.grasp_radius and action.push_radius must be > 0")
 
@@ -87,12 +94,12 @@ class ActionFrame:
             }
             return Primitive("grasp", {k: float(v) for k, v in params.items()})
         q = a[PUSH_SLICE]
-        params = {
-            "x": _clip(PUSH, "x", target.x + q[0] * self.cfg.push_radius),
-            "y": _clip(PUSH, "y", target.y + q[1] * self.cfg.push_radius),
-            "direction": PUSH.spec("direction").to_physical(q[2]),
-            "length": PUSH.spec("length").to_physical(q[3]),
-        }
+        x = _clip(PUSH, "x", target.x + q[0] * self.cfg.push_radius)
+        y = _clip(PUSH, "y", target.y + q[1] * self.cfg.push_radius)
+        direction = PUSH.spec("direction").to_physical(q[2])
+        if self.cfg.push_direction == "bearing":
+            direction = math.remainder(_bearing(x, y, target) + direction, 2 * math.pi)
+        params = {"x": x, "y": y, "direction": direction, "length": PUSH.spec("length").to_physical(q[3])}
         return Primitive("push", {k: float(v) for k, v in params.items()})
 
     def to_action(self, prim: Primitive, target: TargetPose | None, other_head: np.ndarray | None = None) -> np.ndarray:
@@ -110,10 +117,13 @@ class ActionFrame:
             ]
             a[0], own, other = 1.0, GRASP_SLICE, PUSH_SLICE
         else:
+            direction = p["direction"]
+            if self.cfg.push_direction == "bearing":
+                direction = math.remainder(direction - _bearing(p["x"], p["y"], target), 2 * math.pi)
             head = [
                 (p["x"] - target.x) / self.cfg.push_radius,
                 (p["y"] - target.y) / self.cfg.push_radius,
-                PUSH.spec("direction").to_normalized(p["direction"]),
+                PUSH.spec("direction").to_normalized(direction),
                 PUSH.spec("length").to_normalized(p["length"]),
             ]
             a[0], own, other = -1.0, PUSH_SLICE, GRASP_SLICE
@@ -121,6 +131,11 @@ class ActionFrame:
         if other_head is not None:
             a[other] = other_head
         return a
+
+
+def _bearing(x: float, y: float, target: TargetPose) -> float:
+    """World angle from a push start towards the target's centre (0 when they coincide)."""
+    return math.atan2(target.y - y, target.x - x)
 
 
 def _clip(spec, name: str, value: float) -> float:

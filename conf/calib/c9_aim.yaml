@@ -1,0 +1,14 @@
+# @package _global_
+# python -m prompted_explore.train budget=calib calib=c9_aim seed=0
+# c8 with the push direction measured from the bearing to the target (head 0 = push at the target)
+defaults:
+  - override /guidance: "off"
+  - override /shaping: push_first
+method: sac_shaping
+variant: c9_aim
+run_name: calib_c9_aim__seed${seed}
+env:
+  action: {frame: target, push_direction: bearing}
+  observation: {scaling: affine_target}
+algo:
+  ent_coef: "0.01"
