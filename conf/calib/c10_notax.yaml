@@ -1,0 +1,17 @@
+# @package _global_
+# python -m prompted_explore.train budget=calib calib=c10_notax seed=0
+# c5 without the grasp tax and the time penalty (kappa_tax 0, w_time 0): the push bonus and grasp cost only
+defaults:
+  - override /guidance: "off"
+  - override /shaping: push_first
+method: sac_shaping
+variant: c10_notax
+run_name: calib_c10_notax__seed${seed}
+env:
+  action: {frame: target}
+  observation: {scaling: affine}
+algo:
+  ent_coef: "0.01"
+shaping:
+  kappa_tax: 0.0
+  w_time: 0.0
