@@ -6,6 +6,8 @@ Three settings, side by side in one process: SAC with guidance off; SAC with the
 inside the guidance window; SAC with the embedded LLM inside the window (eps = 1 -> 0 over the
 measured steps). Each measurement starts after learning_starts (updates are running) and is the
 median over repeats. One torch thread; no MLflow (its cost is measured separately in the README).
+``off-world-v0`` is ``off`` in the first calibration's setting (world-frame actions, metres,
+automatic entropy temperature, Eq. (1) v0), to show what the calibrated defaults cost per step.
 ``off-sb3-update`` is ``off`` with stable-baselines3's stock ``SAC.train`` and default Adam, for the
 side-by-side figure of what GuidedSAC's bit-identical update saves.
 """
@@ -29,7 +31,8 @@ CONF = Path(__file__).resolve().parents[1] / "conf"
 
 def cfg_for(setting: str, steps: int, seed: int):
     register()
-    over = {"off": ["guidance=off"], "off-sb3-update": ["guidance=off"], "heuristic": ["proposer=heuristic"], "embedded": ["proposer=embedded"]}[setting]
+    over = {"off": ["guidance=off"], "off-sb3-update": ["guidance=off"],
+            "off-world-v0": ["guidance=off", "env=push_grasp_world", "shaping=push_first_v0", "algo.ent_coef=auto"], "heuristic": ["proposer=heuristic"], "embedded": ["proposer=embedded"]}[setting]
     with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
         cfg = compose("train", overrides=[*over, f"seed={seed}", "algo.learning_starts=200"])
     with open_dict(cfg):
@@ -81,7 +84,7 @@ def main() -> None:
     ap.add_argument("--steps", type=int, default=600)
     ap.add_argument("--repeats", type=int, default=3)
     ap.add_argument("--settings", nargs="+", default=["off", "heuristic", "embedded"],
-                    choices=["off", "off-sb3-update", "heuristic", "embedded"])
+                    choices=["off", "off-world-v0", "off-sb3-update", "heuristic", "embedded"])
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
     result = {}

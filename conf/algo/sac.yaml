@@ -9,5 +9,7 @@ tau: 0.005
 train_freq: 1
 gradient_steps: 1
 net_arch: [256, 256]
-ent_coef: auto
+ent_coef: 0.01     # fixed temperature (docs/calibration.md): SB3's automatic one (target entropy -9) kept
+                   # alpha at 0.2-0.9, worth more than the task reward of 1; "auto" restores it
+target_entropy: auto  # used only with ent_coef=auto: "auto" = -dim(A) = -9, or a number
 torch_threads: 1   # measured: 2 threads were ~10x slower on this 2-core machine

@@ -12,6 +12,9 @@ env:
   observation: {scaling: affine}
 algo:
   ent_coef: "0.01"
-shaping:
+shaping:   # c5's values without the tax and the time term
+  lambda_0: 0.05
+  n_push: 1
+  kappa_0: 0.01
   kappa_tax: 0.0
   w_time: 0.0

@@ -12,3 +12,9 @@ env:
   observation: {scaling: affine_target}
 algo:
   ent_coef: "0.01"
+shaping:   # Eq. (1) as recalibrated first (bonus 0.05); the default push_first is now c11_light's
+  lambda_0: 0.05
+  n_push: 1
+  kappa_0: 0.01
+  kappa_tax: 0.05
+  lambda_time: 0.01

@@ -1,4 +1,5 @@
 # PushGrasp-v0 settings (prompted_explore.envs.env.EnvConfig); every key is checked by the env.
+# Action frame and observation scaling as calibrated (docs/calibration.md); the first setting: env=push_grasp_world.
 # Units: metres, radians, seconds, newtons. Timeouts are simulation steps.
 sim:
   time_step: 0.004166666666666667   # 1/240 s
@@ -14,10 +15,10 @@ motion:
   guard_force: 8.0          # N: guarded descents stop above this contact force
   settle_max_steps: 60
 action:                   # envs/action_frame.py: where an action's positions are measured from
-  frame: world              # world | target (grasp/push positions as offsets from the target block)
+  frame: target             # world | target (grasp/push positions as offsets from the target block)
   grasp_radius: 0.04        # m: reach of the grasp-centre offsets (target frame)
   push_radius: 0.12         # m: reach of the push-start offsets (target frame)
   push_direction: world     # world | bearing (target frame: deviation from the bearing to the target)
 observation:
-  scaling: none             # none (metres) | affine (fixed map to ~[-1, 1], envs/observation.py)
+  scaling: affine           # none (metres) | affine (fixed map to ~[-1, 1]) | affine_target (envs/observation.py)
 scene_files: []             # files/directories of scene files to draw episodes from instead of sampling

@@ -2,7 +2,7 @@
 ablation table from MLflow.
 
     python -m prompted_explore.analysis.reproduce --profile paper|quick [--seeds 0 1] [--parts table ablation window]
-                                                  [--dry-run] [--out DIR] [extra Hydra overrides]
+                                                  [--dry-run | --build-only] [--out DIR] [extra Hydra overrides]
 
 Parts: ``table`` (the three Table I methods), ``ablation`` (heuristic / random proposers, sparse
 reward), ``window`` (llm_sac_shaping at the profile's other T_guide values; T_guide = 0 is the
@@ -176,6 +176,8 @@ def main(argv=None) -> int:
     ap.add_argument("--out", type=Path, default=None)
     ap.add_argument("--n-jobs", type=int, default=2)
     ap.add_argument("--dry-run", action="store_true", help="list the missing runs, launch nothing")
+    ap.add_argument("--build-only", action="store_true",
+                    help="launch nothing: build the tables and figures from the runs the store already has")
     ap.add_argument("overrides", nargs="*", help="extra Hydra overrides applied to every run (part of its identity)")
     args = ap.parse_args(argv)
     profile = dict(PROFILES[args.profile])
@@ -191,7 +193,7 @@ def main(argv=None) -> int:
     if args.dry_run:
         return 0
     t0 = time.time()
-    if missing:
+    if missing and not args.build_only:
         launch(missing, profile, args.overrides, args.tracking_uri, args.n_jobs)
     out = args.out or ROOT / "experiments" / "results" / args.profile
     build_outputs(args.tracking_uri, args.experiment, jobs, planned, out, f"{args.profile} profile")
@@ -199,7 +201,8 @@ def main(argv=None) -> int:
     (out / "meta.json").write_text(json.dumps({
         "command": "python -m prompted_explore.analysis.reproduce " + " ".join(argv if argv is not None else sys.argv[1:]),
         "commit": commit, "profile": args.profile, "parts": args.parts, "seeds": profile["seeds"],
-        "planned_runs": len(planned), "launched": [list(m) for m in missing],
+        "planned_runs": len(planned), "launched": [] if args.build_only else [list(m) for m in missing],
+        "missing": [list(m) for m in missing] if args.build_only else [],
         "wall_time_s": round(time.time() - t0, 1)}, indent=1))
     print((out / "summary.md").read_text())
     return 0
