@@ -1,0 +1,20 @@
+# @package _global_
+# python -m prompted_explore.train budget=calib calib=c13_utd2 seed=0
+# c11 with two gradient steps per env step (update-to-data ratio 2)
+defaults:
+  - override /guidance: "off"
+  - override /shaping: push_first
+method: sac_shaping
+variant: c13_utd2
+run_name: calib_c13_utd2__seed${seed}
+env:
+  action: {frame: target}
+  observation: {scaling: affine}
+algo:
+  ent_coef: "0.01"
+  gradient_steps: 2
+shaping:
+  lambda_0: 0.02
+  kappa_0: 0.005
+  kappa_tax: 0.01
+  lambda_time: 0.002

@@ -1,0 +1,20 @@
+# @package _global_
+# python -m prompted_explore.train budget=calib calib=c14_starts2000 seed=0
+# c11 with learning_starts 2000 (four times the uniform warm-up data)
+defaults:
+  - override /guidance: "off"
+  - override /shaping: push_first
+method: sac_shaping
+variant: c14_starts2000
+run_name: calib_c14_starts2000__seed${seed}
+env:
+  action: {frame: target}
+  observation: {scaling: affine}
+algo:
+  ent_coef: "0.01"
+  learning_starts: 2000
+shaping:
+  lambda_0: 0.02
+  kappa_0: 0.005
+  kappa_tax: 0.01
+  lambda_time: 0.002
