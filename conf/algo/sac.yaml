@@ -4,7 +4,7 @@ learning_rate: 3.0e-4
 buffer_size: 100000
 batch_size: 256
 learning_starts: 500
-gamma: 0.95
+gamma: 0.9         # docs/calibration.md (c12_gamma09): with 0.95 a needless push cost too little and Eq. (1) drifted into pushing
 tau: 0.005
 train_freq: 1
 gradient_steps: 1

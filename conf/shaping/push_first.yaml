@@ -1,9 +1,9 @@
 # Eq. (1) of the paper (training only). The paper gives no values; these are ours, recalibrated
 # (docs/calibration.md). A needless push (one before a grasp that would have succeeded with chance p)
-# delays the reward by a step, which costs (1 - gamma) p = 0.05 p; the bonus net of the time term
-# (0.02 - 0.002) stays below that for p >= 0.4, so it pays for a push only where a grasp is unlikely
-# to work. Calibration variant c11_light; the bonus of 0.05 (c5) and the first setting (push_first_v0,
-# 0.2 for two pushes) both drifted into pushing.
+# delays the reward by a step, which costs (1 - gamma) p = 0.1 p at gamma 0.9; the bonus net of the
+# time term (0.02 - 0.002) stays below that for p >= 0.2, so it pays for a push only where a grasp is
+# unlikely to work. Calibration variants c11_light / c12_gamma09; the bonus of 0.05 (c5) and the
+# first setting (push_first_v0, 0.2 for two pushes) drifted into pushing.
 name: push_first
 enabled: true
 lambda_0: 0.02     # early-push bonus weight at tau = 0
