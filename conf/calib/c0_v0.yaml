@@ -12,3 +12,4 @@ env:
   observation: {scaling: none}
 algo:
   ent_coef: "auto"
+  gamma: 0.95   # the default then

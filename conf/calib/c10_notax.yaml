@@ -12,6 +12,7 @@ env:
   observation: {scaling: affine}
 algo:
   ent_coef: "0.01"
+  gamma: 0.95   # the default then
 shaping:   # c5's values without the tax and the time term
   lambda_0: 0.05
   n_push: 1

@@ -12,6 +12,7 @@ env:
   observation: {scaling: affine}
 algo:
   ent_coef: "0.01"
+  gamma: 0.95   # the default then
 shaping:
   lambda_0: 0.02
   kappa_0: 0.005

@@ -1,6 +1,6 @@
 # @package _global_
 # python -m prompted_explore.train budget=calib calib=c13_utd2 seed=0
-# c11 with two gradient steps per env step (update-to-data ratio 2)
+# c12 (gamma 0.9) with two gradient steps per env step (update-to-data ratio 2)
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first
@@ -12,6 +12,7 @@ env:
   observation: {scaling: affine}
 algo:
   ent_coef: "0.01"
+  gamma: 0.9
   gradient_steps: 2
 shaping:
   lambda_0: 0.02

@@ -1,6 +1,6 @@
 # @package _global_
 # python -m prompted_explore.train budget=calib calib=c14_starts2000 seed=0
-# c11 with learning_starts 2000 (four times the uniform warm-up data)
+# c12 (gamma 0.9) with learning_starts 2000 (four times the uniform warm-up data)
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first
@@ -12,6 +12,7 @@ env:
   observation: {scaling: affine}
 algo:
   ent_coef: "0.01"
+  gamma: 0.9
   learning_starts: 2000
 shaping:
   lambda_0: 0.02

@@ -12,3 +12,4 @@ env:
   observation: {scaling: none}
 algo:
   ent_coef: "0.01"
+  gamma: 0.95   # the default then

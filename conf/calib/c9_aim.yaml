@@ -12,6 +12,7 @@ env:
   observation: {scaling: affine_target}
 algo:
   ent_coef: "0.01"
+  gamma: 0.95   # the default then
 shaping:   # Eq. (1) as recalibrated first (bonus 0.05); the default push_first is now c11_light's
   lambda_0: 0.05
   n_push: 1
