@@ -33,31 +33,45 @@ def variant_rows(runs: pd.DataFrame, curves: pd.DataFrame) -> pd.DataFrame:
     reach = {t: steps_to_threshold(curves, t).set_index("run_id")["steps"] for t in (0.5, 0.7)}
     rows = []
     for variant, g in runs.groupby("params.variant"):
+        g = g.sort_values("tags.seed")  # every per-seed list reads seed 0 first
         ids = g["run_id"].tolist()
         row = {"variant": variant, "method": g["tags.method"].iloc[0], "seeds": len(g)}
-        row["success_pct"], row["success_ci95"], _ = mean_ci([_f(r, "final/success_rate") * 100 for _, r in g.iterrows()])
+        per_seed = [_f(r, "final/success_rate") * 100 for _, r in g.iterrows()]
+        row["success_pct"], row["success_ci95"], _ = mean_ci(per_seed)
+        row["per_seed"] = ", ".join(f"{v:.0f}" for v in per_seed)
         for lv in LEVELS:
             row[f"success_pct/{lv}"], _, _ = mean_ci([_f(r, f"final/success_rate/{lv}") * 100 for _, r in g.iterrows()])
         pushes = sum(_f(r, "final/pushes") for _, r in g.iterrows())
         grasps = sum(_f(r, "final/grasps") for _, r in g.iterrows())
         row["push_share_pct"] = 100 * pushes / (pushes + grasps) if pushes + grasps > 0 else float("nan")
+        for lv in LEVELS:  # the grasp-bias diagnosis: the mode mix where pushing is (not) needed
+            p = sum(_f(r, f"final/pushes/{lv}") for _, r in g.iterrows())
+            q = sum(_f(r, f"final/grasps/{lv}") for _, r in g.iterrows())
+            row[f"push_share_pct/{lv}"] = 100 * p / (p + q) if p + q > 0 else float("nan")
         c = curves[curves["run_id"].isin(ids)].groupby("step")["value"].mean()
         row["curve"] = " ".join(f"{v:.2f}" for v in c.tolist())
         for t, s in reach.items():
             hit = [s.get(i, math.nan) for i in ids]
             row[f"steps_to_{t}"] = ", ".join("–" if pd.isna(h) else f"{int(h):,}" for h in hit)
         rows.append(row)
-    return pd.DataFrame(rows)
+    return pd.DataFrame(rows).sort_values("variant", key=lambda v: v.map(_variant_number)).reset_index(drop=True)
+
+
+def _variant_number(name: str) -> int:
+    """c12_gamma09 -> 12, so rows read in the order the variants were designed."""
+    digits = name[1:].split("_", 1)[0]
+    return int(digits) if digits.isdigit() else 10**6
 
 
 def to_markdown(t: pd.DataFrame) -> str:
-    head = ("| variant | seeds | final success % | low | medium | high | push share % | eval curve (mean over seeds) "
-            "| steps to 0.5 | steps to 0.7 |")
-    lines = [head, "|" + "---|" * 10]
+    head = ("| variant | seeds | final success % (mean ± 95 % CI) | per seed | low | medium | high | push share % "
+            "(low / med / high) | eval curve (mean over seeds) | steps to 0.5 | steps to 0.7 |")
+    lines = [head, "|" + "---|" * 11]
     for _, r in t.iterrows():
         lv = " | ".join("–" if pd.isna(r[f"success_pct/{x}"]) else f"{r[f'success_pct/{x}']:.0f}" for x in LEVELS)
-        lines.append(f"| {r['variant']} | {r['seeds']} | {_pm(r['success_pct'], r['success_ci95'])} | {lv} "
-                     f"| {r['push_share_pct']:.0f} | {r['curve']} | {r['steps_to_0.5']} | {r['steps_to_0.7']} |")
+        shares = " / ".join(f"{r[f'push_share_pct/{x}']:.0f}" for x in LEVELS)
+        lines.append(f"| {r['variant']} | {r['seeds']} | {_pm(r['success_pct'], r['success_ci95'])} | {r['per_seed']} | {lv} "
+                     f"| {r['push_share_pct']:.0f} ({shares}) | {r['curve']} | {r['steps_to_0.5']} | {r['steps_to_0.7']} |")
     return "\n".join(lines)
 
 
