@@ -2,6 +2,7 @@
 and the physical checks of tests/test_physics.py repeated in the new frame (seeded counts)."""
 
 import math
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -130,3 +131,29 @@ def test_calibrated_env_is_deterministic():
         runs.append(np.stack(seq))
         env.close()
     assert np.array_equal(runs[0], runs[1])
+
+
+def test_scene_cli_evaluates_in_the_given_env(tmp_path, capsys):
+    """A policy is evaluated in the env it acts in: the heuristic through the target frame (run config
+    or env file) succeeds on the shipped low scenes as in the world frame; a file that is no env
+    config is a clear error."""
+    import json
+
+    import yaml
+
+    from prompted_explore.evaluation.scenes import main
+
+    scenes = str(Path(__file__).resolve().parents[1] / "experiments" / "scenes" / "low")
+    run_cfg = tmp_path / "config.yaml"
+    run_cfg.write_text(yaml.safe_dump({"env": CALIBRATED, "seed": 0}))
+    world_cfg = tmp_path / "world_env.yaml"
+    world_cfg.write_text(yaml.safe_dump({"action": {"frame": "world"}, "observation": {"scaling": "none"}}))
+    results = {}
+    for name, extra in (("target", ["--env-config", str(run_cfg)]), ("world", ["--env-config", str(world_cfg)])):
+        assert main(["--scenes", scenes, "--policy", "heuristic", "--json", *extra]) == 0
+        results[name] = json.loads(capsys.readouterr().out.strip().splitlines()[-1])["all"]["success_rate"]
+    assert results["target"] >= 0.9 and results["target"] == results["world"]
+    broken = tmp_path / "world.yaml"
+    broken.write_text("defaults: [push_grasp]\naction: {frame: world}\n")
+    with pytest.raises(ValueError, match="not an env config"):
+        main(["--scenes", scenes, "--policy", "heuristic", "--env-config", str(broken)])

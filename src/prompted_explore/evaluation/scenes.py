@@ -1,6 +1,12 @@
 """Run a policy over a directory of scene files and report success per occlusion level.
 
     python -m prompted_explore.evaluation.scenes --scenes experiments/scenes --policy heuristic
+    python -m prompted_explore.evaluation.scenes --policy outputs/runs/<run>/model.zip \
+        --env-config outputs/runs/<run>/config.yaml     # a trained model, in the env it was trained in
+
+``--env-config`` takes a run's ``config.yaml`` (its ``env`` key) or an env file such as
+``conf/env/push_grasp.yaml`` (the default when it exists under the working directory): a model
+trained with target-relative actions or scaled observations must be evaluated in that env.
 """
 
 from __future__ import annotations
@@ -66,11 +72,30 @@ def evaluate_scenes(policy: Policy, scenes: list[Scene], seed: int = 0, env: Pus
     return rows, summarize(rows)
 
 
+DEFAULT_ENV_CONFIG = Path("conf/env/push_grasp.yaml")
+
+
+def load_env_config(path: Path | None) -> dict:
+    """The env settings of a run's config.yaml or of an env file; {} (library defaults) when None."""
+    import yaml
+
+    if path is None:
+        return {}
+    data = yaml.safe_load(Path(path).read_text()) or {}
+    data = data.get("env", data) if isinstance(data, dict) else data
+    if not isinstance(data, dict) or "defaults" in data:
+        raise ValueError(f"{path}: not an env config (a run's config.yaml or a file like conf/env/push_grasp.yaml "
+                         "without a defaults list)")
+    return data
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--scenes", default="experiments/scenes", help="directory of scene files (searched recursively)")
     ap.add_argument("--policy", default="heuristic", help="'random', 'heuristic' or a path to an SB3 model .zip")
     ap.add_argument("--seed", type=int, default=0)
+    ap.add_argument("--env-config", type=Path, default=DEFAULT_ENV_CONFIG if DEFAULT_ENV_CONFIG.exists() else None,
+                    help="a run's config.yaml or an env yaml (default: conf/env/push_grasp.yaml when present)")
     ap.add_argument("--csv", type=Path, help="write per-episode rows here")
     ap.add_argument("--json", action="store_true", help="print the summary as one JSON line last")
     args = ap.parse_args(argv)
@@ -78,7 +103,10 @@ def main(argv: list[str] | None = None) -> int:
     for s in scenes:
         if s.occlusion is None:
             object.__setattr__(s, "occlusion", scene_occlusion(s))
-    rows, summary = evaluate_scenes(make_policy(args.policy, args.seed), scenes, args.seed)
+    env_cfg = load_env_config(args.env_config)
+    env_cfg["scene_files"] = []
+    env = PushGraspEnv(config=env_cfg)
+    rows, summary = evaluate_scenes(make_policy(args.policy, args.seed, env.encode_primitive), scenes, args.seed, env)
     if args.csv:
         args.csv.parent.mkdir(parents=True, exist_ok=True)
         with args.csv.open("w", newline="") as f:
