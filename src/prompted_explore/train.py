@@ -356,7 +356,9 @@ def train(cfg: DictConfig) -> dict:
         if cfg.logger.gif:
             from prompted_explore.envs.env import PushGraspEnv
 
-            genv = PushGraspEnv(render_mode="rgb_array")
+            # the policy acts in its own action frame and observation scaling: render in that env
+            env_cfg = {**OmegaConf.to_container(cfg.env, resolve=True), "scene_files": []}
+            genv = PushGraspEnv(render_mode="rgb_array", config=env_cfg)
             record_episode(genv, policy, out / "episode.gif", seed=cfg.seed, options={"occlusion": "high"})
             genv.close()
             mlflow.log_artifact(str(out / "episode.gif"))

@@ -56,7 +56,6 @@ class MLflowSweepCallback(Callback):
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         if self.parent_id is None:
             return
-        from omegaconf import OmegaConf
 
         from prompted_explore.tracking.mlflow_store import import_mlflow
 
