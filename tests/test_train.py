@@ -42,7 +42,7 @@ def test_every_experiment_composes(experiment):
     "override",
     ["shaping=none", "guidance=off", "proposer=heuristic", "proposer=random", "proposer=gpt4o_mini",
      "proposer=openai_compatible", "proposer=embedded_json_schema", "budget=paper", "gate=ppo", "algo=ppo_gate",
-     "sweep=t_guide_seeds", "sweep=method_seeds"],
+     "sweep=t_guide_seeds", "sweep=method_seeds", "sweep=calibration", "env=push_grasp_world", "shaping=push_first_v0"],
 )
 def test_every_group_option_composes(override):
     assert _compose([override]) is not None
@@ -265,3 +265,14 @@ def test_a_failing_sweep_job_is_recorded_and_the_others_finish(tmp_path):
     children = {r.data.params.get("env.task.max_primitives"): r for r in runs if r.data.tags.get("mlflow.parentRunId")}
     assert children["5"].info.status == "FINISHED" and "final/success_rate" in children["5"].data.metrics
     assert children["0"].info.status == "FAILED"
+
+
+def test_hard_variant_options_restore_the_first_setting():
+    """env=push_grasp_world shaping=push_first_v0 algo.ent_coef=auto algo.gamma=0.95 is the setting
+    of experiments/results/paper_world_v0/; the defaults are the calibrated ones (docs/calibration.md)."""
+    hard = _compose(["experiment=sac_shaping", "env=push_grasp_world", "shaping=push_first_v0"])
+    assert (hard.env.action.frame, hard.env.observation.scaling) == ("world", "none")
+    assert (hard.shaping.lambda_0, hard.shaping.n_push, hard.shaping.kappa_tax) == (0.2, 2, 0.1)
+    default = _compose(["experiment=sac_shaping"])
+    assert (default.env.action.frame, default.env.observation.scaling) == ("target", "affine")
+    assert (default.algo.gamma, str(default.algo.ent_coef), default.shaping.lambda_0) == (0.9, "0.01", 0.02)
