@@ -1,4 +1,4 @@
-"""The calibrated env options (target-relative action frame, affine observation scaling): the mapping,
+"""The calibrated env options (target-relative action frame; observation scaling, calibrated to none): the mapping,
 and the physical checks of tests/test_physics.py repeated in the new frame (seeded counts)."""
 
 import math
@@ -15,7 +15,7 @@ from prompted_explore.evaluation.policies import heuristic_policy
 from prompted_explore.guidance.heuristic import heuristic_primitive
 
 N = 20
-CALIBRATED = {"action": {"frame": "target"}, "observation": {"scaling": "affine"}}
+CALIBRATED = {"action": {"frame": "target"}, "observation": {"scaling": "none"}}
 
 
 @pytest.fixture(scope="module")

@@ -162,8 +162,11 @@ def _kill_and_resume(tmp_path, overrides, killed_when, total):
     proc = subprocess.Popen(args, cwd=tmp_path, env=env, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
     state = run_dir / "checkpoint" / "state.json"
     for _ in range(1500):  # poll (bounded) until the wanted checkpoint is on disk
-        if state.exists() and killed_when(json.loads(state.read_text())):
-            break
+        try:  # the checkpoint directory is swapped by two renames: it may vanish between exists and read
+            if killed_when(json.loads(state.read_text())):
+                break
+        except (FileNotFoundError, json.JSONDecodeError):
+            pass
         if proc.poll() is not None:
             pytest.fail("training ended before it could be killed")
         time.sleep(0.2)
@@ -274,5 +277,5 @@ def test_hard_variant_options_restore_the_first_setting():
     assert (hard.env.action.frame, hard.env.observation.scaling) == ("world", "none")
     assert (hard.shaping.lambda_0, hard.shaping.n_push, hard.shaping.kappa_tax) == (0.2, 2, 0.1)
     default = _compose(["experiment=sac_shaping"])
-    assert (default.env.action.frame, default.env.observation.scaling) == ("target", "affine")
+    assert (default.env.action.frame, default.env.observation.scaling) == ("target", "none")
     assert (default.algo.gamma, str(default.algo.ent_coef), default.shaping.lambda_0) == (0.9, "0.01", 0.02)

@@ -2,7 +2,7 @@
 name: paper
 total_steps: 30000
 t_guide: 5000         # the paper's guidance window
-eval_every: 2500
+eval_every: 1000      # fine enough to tell 0.7 at 2k from 5k steps (Fig. 3); 30 evals x 30 episodes
 eval_episodes: 30
 final_eval_episodes: 200
 checkpoint_every: 2500   # model, replay buffer, schedule and RNG state

@@ -20,5 +20,5 @@ action:                   # envs/action_frame.py: where an action's positions ar
   push_radius: 0.12         # m: reach of the push-start offsets (target frame)
   push_direction: world     # world | bearing (target frame: deviation from the bearing to the target)
 observation:
-  scaling: affine           # none (metres) | affine (fixed map to ~[-1, 1]) | affine_target (envs/observation.py)
+  scaling: none             # none (metres) | affine (fixed map to ~[-1, 1]) | affine_target (envs/observation.py)
 scene_files: []             # files/directories of scene files to draw episodes from instead of sampling
