@@ -15,7 +15,7 @@ defaults:
   - optional calib: null   # a calibration variant (conf/calib/, docs/calibration.md)
   - optional sweep: null
 
-method: llm_sac_shaping
+method: ${composed_method:}   # derived from guidance, proposer, shaping and gate (run_identity.py); an explicit method= is checked against them
 seed: 0
 resume: false   # true: continue outputs/runs/<run_name> from its last checkpoint, in the same MLflow run
 run_name: ${method}__seed${seed}

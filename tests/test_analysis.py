@@ -30,6 +30,7 @@ def store(tmp_path):
     for method, results in data.items():
         for seed, (succ, steps) in enumerate(results):
             run = client.create_run(exp, tags={"method": method, "seed": str(seed)})
+            client.log_param(run.info.run_id, "budget.name", "paper")
             client.log_metric(run.info.run_id, "final/success_rate", succ)
             client.log_metric(run.info.run_id, "final/avg_steps", steps)
             client.log_metric(run.info.run_id, "final/success_rate/high", succ - 0.1)
@@ -58,8 +59,27 @@ def test_table_from_store(store, tmp_path):
     paths = write_table(t.reset_index(), tmp_path / "out")
     md = Path(paths["md"]).read_text()
     assert "90.0 ± 24.8" in md and "89.5" in md and "| 0 |" in md
-    assert all(line.count("|") == 10 for line in md.splitlines())  # every row has all nine columns
+    assert all(line.count("|") == 11 for line in md.splitlines())  # every row has all ten columns
     assert "\\begin{tabular}" in Path(paths["tex"]).read_text()
+    assert "| method | budget | seeds |" in md and "| LLM+SAC + reward shaping | paper | 3 |" in md
+
+
+def test_runs_of_another_budget_get_their_own_rows(store):
+    """A quick run of a method is not averaged into its paper cell (issue: tables grouped by method only)."""
+    import mlflow
+
+    client = mlflow.tracking.MlflowClient(tracking_uri=store)
+    exp = client.get_experiment_by_name("prompted-explore").experiment_id
+    run = client.create_run(exp, tags={"method": "llm_sac_shaping", "seed": "0"})
+    client.log_param(run.info.run_id, "budget.name", "quick")
+    client.log_metric(run.info.run_id, "final/success_rate", 0.1)
+    client.set_terminated(run.info.run_id)
+    t = table_one(load_runs(store)).set_index(["key", "budget"])
+    assert t.loc[("llm_sac_shaping", "paper")]["success_pct"] == pytest.approx(90.0)
+    assert t.loc[("llm_sac_shaping", "paper")]["seeds"] == 3
+    assert t.loc[("llm_sac_shaping", "quick")]["seeds"] == 1
+    assert t.loc[("llm_sac_shaping", "quick")]["success_pct"] == pytest.approx(10.0)
+    assert t.loc[("sac_shaping", "quick")]["seeds"] == 0
 
 
 def test_a_cell_on_fewer_seeds_says_so(tmp_path):
@@ -173,7 +193,7 @@ def test_reproduce_runs_only_what_is_missing(tmp_path, monkeypatch):
     # a second invocation finds the run by its config hash and launches nothing
     assert reproduce.main(args) == 0
     assert launched == [[("sac_shaping", 0, ())]]
-    assert "| SAC + reward shaping (no LLM) | 1 |" in (out / "table1.md").read_text()
+    assert "| SAC + reward shaping (no LLM) | quick | 1 |" in (out / "table1.md").read_text()
     assert json.loads((out / "meta.json").read_text())["launched"] == []
 
 

@@ -11,7 +11,7 @@ from omegaconf import open_dict
 
 from prompted_explore.agents.low_level_snapshot import sac_phase_key
 from prompted_explore.config_schema import register
-from prompted_explore.train import VOLATILE
+from prompted_explore.run_identity import VOLATILE
 
 CONF = Path(__file__).resolve().parents[1] / "conf"
 TINY = ["budget=quick", "budget.total_steps=240", "budget.eval_every=60", "budget.eval_episodes=2",

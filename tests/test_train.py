@@ -110,7 +110,9 @@ def test_gate_smoke_run_and_dual_update(tmp_path):
     # the gate can start from a saved low level (here: the one just trained)
     cfg2, res2 = _smoke(tmp_path / "b", ["experiment=llm_sac_ppo_gate", "guidance=off", "algo.ppo.n_steps=64",
                                          "algo.ppo.batch_size=32", f"gate.low_level={tmp_path}/run/low_level.zip"])
-    assert res2["success_rate"] == res2["success_rate"]
+    assert cfg2.method == "sac_ppo_gate"  # no window: the label says so (run_identity)
+    assert 0.0 <= res2["success_rate"] <= 1.0 and res2["action_sources"].get("llm", 0) == 0
+    assert res2["action_sources"]["policy"] > 0  # the whole budget went to the gate over the given low level
 
 
 def test_dual_ascent_on_the_grasp_rate():

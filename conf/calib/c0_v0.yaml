@@ -4,7 +4,6 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first_v0
-method: sac_shaping
 variant: c0_v0
 run_name: calib_c0_v0__seed${seed}
 env:

@@ -4,7 +4,6 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first
-method: sac_shaping
 variant: c10_notax
 run_name: calib_c10_notax__seed${seed}
 env:

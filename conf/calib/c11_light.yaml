@@ -4,7 +4,6 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first
-method: sac_shaping
 variant: c11_light
 run_name: calib_c11_light__seed${seed}
 env:

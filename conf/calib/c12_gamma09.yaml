@@ -4,7 +4,6 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first
-method: sac_shaping
 variant: c12_gamma09
 run_name: calib_c12_gamma09__seed${seed}
 env:

@@ -4,7 +4,6 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first
-method: sac_shaping
 variant: c13_utd2
 run_name: calib_c13_utd2__seed${seed}
 env:

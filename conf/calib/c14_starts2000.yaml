@@ -4,7 +4,6 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first
-method: sac_shaping
 variant: c14_starts2000
 run_name: calib_c14_starts2000__seed${seed}
 env:

@@ -4,7 +4,6 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: none
-method: sac_sparse
 variant: c15_sparse_g09
 run_name: calib_c15_sparse_g09__seed${seed}
 env:

@@ -5,7 +5,6 @@ defaults:
   - override /guidance: window
   - override /proposer: heuristic
   - override /shaping: push_first
-method: heuristic_sac_shaping
 variant: c16_heuristic
 run_name: calib_c16_heuristic__seed${seed}
 env:

@@ -4,7 +4,6 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first
-method: sac_shaping
 variant: c17_noscale
 run_name: calib_c17_noscale__seed${seed}
 env:

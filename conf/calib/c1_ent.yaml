@@ -4,7 +4,6 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first_v0
-method: sac_shaping
 variant: c1_ent
 run_name: calib_c1_ent__seed${seed}
 env:

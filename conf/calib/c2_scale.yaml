@@ -4,7 +4,6 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first_v0
-method: sac_shaping
 variant: c2_scale
 run_name: calib_c2_scale__seed${seed}
 env:

@@ -4,7 +4,6 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first_v0
-method: sac_shaping
 variant: c3_frame
 run_name: calib_c3_frame__seed${seed}
 env:

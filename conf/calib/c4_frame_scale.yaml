@@ -4,7 +4,6 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first_v0
-method: sac_shaping
 variant: c4_frame_scale
 run_name: calib_c4_frame_scale__seed${seed}
 env:

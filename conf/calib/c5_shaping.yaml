@@ -4,7 +4,6 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first
-method: sac_shaping
 variant: c5_shaping
 run_name: calib_c5_shaping__seed${seed}
 env:

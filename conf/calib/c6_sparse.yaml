@@ -4,7 +4,6 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: none
-method: sac_sparse
 variant: c6_sparse
 run_name: calib_c6_sparse__seed${seed}
 env:

@@ -4,7 +4,6 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first
-method: sac_shaping
 variant: c7_auto
 run_name: calib_c7_auto__seed${seed}
 env:

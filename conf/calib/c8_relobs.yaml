@@ -4,7 +4,6 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first
-method: sac_shaping
 variant: c8_relobs
 run_name: calib_c8_relobs__seed${seed}
 env:

@@ -4,7 +4,6 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first
-method: sac_shaping
 variant: c9_aim
 run_name: calib_c9_aim__seed${seed}
 env:

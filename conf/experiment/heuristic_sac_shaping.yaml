@@ -4,4 +4,3 @@ defaults:
   - override /guidance: window
   - override /shaping: push_first
   - override /proposer: heuristic
-method: heuristic_sac_shaping

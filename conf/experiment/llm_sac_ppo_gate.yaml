@@ -5,4 +5,3 @@ defaults:
   - override /shaping: push_first
   - override /gate: ppo
   - override /algo: ppo_gate
-method: llm_sac_ppo_gate

@@ -3,4 +3,3 @@
 defaults:
   - override /guidance: window
   - override /shaping: push_first
-method: llm_sac_shaping

@@ -3,4 +3,3 @@
 defaults:
   - override /guidance: window
   - override /shaping: none
-method: llm_sac_sparse

@@ -4,4 +4,3 @@ defaults:
   - override /guidance: window
   - override /shaping: push_first
   - override /proposer: random
-method: random_sac_shaping

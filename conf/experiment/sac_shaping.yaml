@@ -3,4 +3,3 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: push_first
-method: sac_shaping

@@ -3,4 +3,3 @@
 defaults:
   - override /guidance: "off"
   - override /shaping: none
-method: sac_sparse

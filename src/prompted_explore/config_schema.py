@@ -134,5 +134,8 @@ class TrainConf:
 
 
 def register() -> None:
+    from prompted_explore.run_identity import register_method_resolver
+
+    register_method_resolver()
     cs = ConfigStore.instance()
     cs.store(name="train_schema", node=TrainConf)

@@ -16,6 +16,7 @@ import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
 from prompted_explore.config_schema import register
+from prompted_explore.run_identity import VOLATILE, check_method, check_resume, config_hash, write_identity
 
 register()
 
@@ -74,21 +75,6 @@ def _number_or_auto(value: str) -> str | float:
     return value if str(value) == "auto" else float(value)
 
 
-VOLATILE = ("paths", "logger", "resume", "hydra", "run_name")
-
-
-def config_hash(cfg: DictConfig) -> str:
-    """Identity of a run: the resolved config without paths, logging and resume flags."""
-    import hashlib
-
-    # drop the volatile keys before resolving: the same hash comes out inside a Hydra run and from a
-    # plain compose (reproduce-table), where ${hydra:...} paths do not resolve
-    kept = OmegaConf.create({k: cfg[k] for k in cfg if k not in VOLATILE})
-    kept = OmegaConf.merge(kept, {})  # a detached copy: interpolations resolve within it
-    data = OmegaConf.to_container(kept, resolve=True)
-    return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:16]
-
-
 def git_commit(root: str) -> str:
     try:
         return subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True, check=True).stdout.strip()
@@ -121,6 +107,7 @@ def attach_mlflow_logger(model, step_offset: int = 0) -> None:
 
 def check_consistency(cfg: DictConfig) -> None:
     """Cross-group rules a schema cannot express; fail before any work is done."""
+    check_method(cfg)
     if cfg.gate.enabled and cfg.algo.get("ppo") is None:
         raise ValueError("gate=ppo needs algo=ppo_gate (the gate's PPO hyperparameters); experiment=llm_sac_ppo_gate sets both")
     if not cfg.gate.enabled and cfg.algo.get("ppo") is not None:
@@ -244,6 +231,10 @@ def train(cfg: DictConfig) -> dict:
     state = read_checkpoint(ckpt_dir) if cfg.resume else None
     if cfg.resume and state is None:
         raise FileNotFoundError(f"resume=true but there is no checkpoint in {ckpt_dir}")
+    if state is not None:
+        check_resume(out, cfg)  # the checkpoint continues only under the config that wrote it
+    else:
+        write_identity(out, cfg)
     BUFFER.drop()
     BUFFER.autocommit = every <= 0
     import os

@@ -7,7 +7,7 @@ ablation table from MLflow.
 Parts: ``table`` (the three Table I methods), ``ablation`` (heuristic / random proposers, sparse
 reward), ``window`` (llm_sac_shaping at the profile's other T_guide values; T_guide = 0 is the
 SAC + shaping run). A run is identified by its resolved config (the ``config_hash`` tag, see
-``train.config_hash``): only runs without a FINISHED run of the same hash are launched, as one Hydra
+``run_identity.config_hash``): only runs without a FINISHED run of the same hash are launched, as one Hydra
 joblib multirun per set of overrides (methods x seeds, ``--n-jobs`` at a time), so a second
 invocation launches nothing. Written to
 ``--out``: table1.{md,csv,tex}, time_to_success.{png,pdf}, guidance_window.{png,pdf} with
@@ -65,7 +65,7 @@ def planned_hashes(profile: dict, jobs: list[Job], extra: list[str]) -> dict[Job
     from hydra.core.global_hydra import GlobalHydra
 
     from prompted_explore.config_schema import register
-    from prompted_explore.train import config_hash
+    from prompted_explore.run_identity import config_hash
 
     register()
     GlobalHydra.instance().clear()

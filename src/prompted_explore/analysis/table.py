@@ -1,6 +1,7 @@
 """Table I from the MLflow store: final success rate and average primitives per successful episode,
 mean and 95 % confidence interval over seeds (Student t), the number of seeds, the paper's figures
-beside ours, and a per-occlusion-level breakdown. Written as Markdown, CSV and LaTeX.
+beside ours, and a per-occlusion-level breakdown; one row per method **and budget** (a quick run is
+never averaged with a paper run). Written as Markdown, CSV and LaTeX.
 
     python -m prompted_explore.analysis.table --tracking-uri sqlite:///outputs/mlflow.db --out experiments/results
 """
@@ -66,25 +67,42 @@ def at_default_window(runs: pd.DataFrame) -> pd.DataFrame:
     return runs[keep]
 
 
+BUDGET = "params.budget.name"
+
+
+def by_budget(runs: pd.DataFrame) -> list[tuple[str, pd.DataFrame]]:
+    """The runs split by budget (``params.budget.name``; "–" where a run lacks it): a quick run and a
+    paper run of one method are never averaged into one cell."""
+    if runs.empty or BUDGET not in runs:
+        return [("–", runs)]
+    names = runs[BUDGET].fillna("–").astype(str)
+    return [(b, runs[names == b]) for b in sorted(names.unique())]
+
+
 def table_one(runs: pd.DataFrame, methods: dict = TABLE_I) -> pd.DataFrame:
+    """One row per method and budget (every method shown, with 0 seeds where it has no run)."""
     ref = {r["method"]: r for r in paper_reference()["table_1"]}
     rows = []
-    for method, label in methods.items():
-        sub = runs[runs["tags.method"] == method] if not runs.empty else runs
-        s_mean, s_ci, n = mean_ci((sub["metrics.final/success_rate"] * 100).tolist() if n_col(sub, "metrics.final/success_rate") else [])
-        # a seed with no successful episode has no average: this cell may stand on fewer seeds
-        a_mean, a_ci, n_a = mean_ci(sub["metrics.final/avg_steps"].tolist() if n_col(sub, "metrics.final/avg_steps") else [])
-        row = {"method": label, "key": method, "seeds": n, "success_pct": s_mean, "success_ci95": s_ci,
-               "avg_steps": a_mean, "avg_steps_ci95": a_ci, "avg_steps_seeds": n_a,
-               "paper_success_pct": ref.get(label, {}).get("success_rate_pct", float("nan")),
-               "paper_avg_steps": ref.get(label, {}).get("avg_steps", float("nan"))}
-        for level in LEVELS:
-            col = f"metrics.final/success_rate/{level}"
-            m, c, _ = mean_ci((sub[col] * 100).tolist() if n_col(sub, col) else [])
-            row[f"success_pct/{level}"] = m
-            row[f"success_ci95/{level}"] = c
-        rows.append(row)
+    for budget, in_budget in by_budget(runs):
+        for method, label in methods.items():
+            sub = in_budget[in_budget["tags.method"] == method] if not in_budget.empty else in_budget
+            rows.append({**_row(sub, ref.get(label, {})), "method": label, "key": method, "budget": budget})
     return pd.DataFrame(rows)
+
+
+def _row(sub: pd.DataFrame, ref: dict) -> dict:
+    s_mean, s_ci, n = mean_ci((sub["metrics.final/success_rate"] * 100).tolist() if n_col(sub, "metrics.final/success_rate") else [])
+    # a seed with no successful episode has no average: this cell may stand on fewer seeds
+    a_mean, a_ci, n_a = mean_ci(sub["metrics.final/avg_steps"].tolist() if n_col(sub, "metrics.final/avg_steps") else [])
+    row = {"seeds": n, "success_pct": s_mean, "success_ci95": s_ci, "avg_steps": a_mean, "avg_steps_ci95": a_ci,
+           "avg_steps_seeds": n_a, "paper_success_pct": ref.get("success_rate_pct", float("nan")),
+           "paper_avg_steps": ref.get("avg_steps", float("nan"))}
+    for level in LEVELS:
+        col = f"metrics.final/success_rate/{level}"
+        m, c, _ = mean_ci((sub[col] * 100).tolist() if n_col(sub, col) else [])
+        row[f"success_pct/{level}"] = m
+        row[f"success_ci95/{level}"] = c
+    return row
 
 
 def n_col(df: pd.DataFrame, col: str) -> bool:
@@ -103,11 +121,11 @@ def _fewer(n_cell: int, n_seeds: int) -> str:
 
 
 def to_markdown(t: pd.DataFrame) -> str:
-    lines = ["| method | seeds | success % (ours, mean ± 95 % CI) | success % (paper) | avg steps (ours) | avg steps (paper) "
-             "| low | medium | high |", "|---|---|---|---|---|---|---|---|---|"]
+    lines = ["| method | budget | seeds | success % (ours, mean ± 95 % CI) | success % (paper) | avg steps (ours) "
+             "| avg steps (paper) | low | medium | high |", "|---|---|---|---|---|---|---|---|---|---|"]
     for _, r in t.iterrows():
         lines.append(
-            f"| {r['method']} | {r['seeds']} | {_pm(r['success_pct'], r['success_ci95'])} | {r['paper_success_pct']:.1f} "
+            f"| {r['method']} | {r['budget']} | {r['seeds']} | {_pm(r['success_pct'], r['success_ci95'])} | {r['paper_success_pct']:.1f} "
             f"| {_pm(r['avg_steps'], r['avg_steps_ci95'], 2)}{_fewer(r['avg_steps_seeds'], r['seeds'])} | {r['paper_avg_steps']:.2f} | "
             + " | ".join(_pm(r[f"success_pct/{lv}"], r[f"success_ci95/{lv}"]) for lv in LEVELS) + " |"
         )
@@ -126,7 +144,7 @@ def write_formats(t: pd.DataFrame, out: Path, stem: str, markdown: str, tex_colu
 
 
 def write_table(t: pd.DataFrame, out: Path) -> dict[str, Path]:
-    cols = ["method", "seeds", "success_pct", "success_ci95", "paper_success_pct", "avg_steps", "avg_steps_ci95",
+    cols = ["method", "budget", "seeds", "success_pct", "success_ci95", "paper_success_pct", "avg_steps", "avg_steps_ci95",
             "avg_steps_seeds", "paper_avg_steps"]
     return write_formats(t, out, "table1", to_markdown(t), cols)
 

@@ -1,0 +1,94 @@
+"""Run identity: the method is what the run composes, and resume refuses a changed config."""
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from prompted_explore.run_identity import (
+    IDENTITY_FILE,
+    check_method,
+    check_resume,
+    composed_method,
+    config_hash,
+    identity_diff,
+    write_identity,
+)
+from test_train import _compose
+
+CONF = Path(__file__).resolve().parents[1] / "conf"
+
+
+@pytest.mark.parametrize("experiment", sorted(p.stem for p in (CONF / "experiment").glob("*.yaml")))
+def test_every_experiment_is_named_by_what_it_composes(experiment):
+    cfg = _compose([f"experiment={experiment}"])
+    assert composed_method(cfg) == cfg.method == experiment
+    check_method(cfg)
+
+
+@pytest.mark.parametrize("variant", sorted(p.stem for p in (CONF / "calib").glob("*.yaml")))
+def test_every_calibration_variant_passes_the_method_check(variant):
+    check_method(_compose([f"calib={variant}", "budget=calib"]))
+
+
+@pytest.mark.parametrize("overrides, method", [
+    (["experiment=llm_sac_shaping", "proposer=heuristic"], "heuristic_sac_shaping"),
+    (["experiment=llm_sac_shaping", "guidance.t_guide=0"], "sac_shaping"),
+    (["experiment=llm_sac_shaping", "shaping=none"], "llm_sac_sparse"),
+    (["experiment=llm_sac_ppo_gate", "proposer=heuristic"], "heuristic_sac_ppo_gate"),
+    (["experiment=sac_shaping", "guidance=window"], "llm_sac_shaping"),
+])
+def test_an_override_that_changes_the_method_changes_its_label(overrides, method):
+    """Not averaged with the experiment's own runs: the tag (and run name) follow the composition."""
+    cfg = _compose(overrides)
+    assert cfg.method == method and cfg.run_name.startswith(method + "__")
+
+
+def test_an_explicit_method_that_contradicts_the_composition_fails_naming_the_groups():
+    with pytest.raises(ValueError, match=r"method=llm_sac_shaping contradicts .*proposer kind=heuristic.*heuristic_sac_shaping"):
+        check_method(_compose(["experiment=llm_sac_shaping", "proposer=heuristic", "method=llm_sac_shaping"]))
+    with pytest.raises(ValueError, match="shaping=none"):
+        check_method(_compose(["experiment=sac_shaping", "shaping=none", "method=sac_shaping"]))
+
+
+def test_the_label_is_not_part_of_a_changed_hash():
+    """Deriving the label keeps the hashes of the standard runs (make reproduce-table finds them)."""
+    assert config_hash(_compose(["experiment=sac_shaping"])) == config_hash(
+        _compose(["experiment=sac_shaping", "method=sac_shaping"]))
+
+
+def test_resume_refuses_a_changed_config_and_names_the_keys(tmp_path):
+    cfg = _compose(["experiment=sac_shaping", "budget=paper"])
+    write_identity(tmp_path, cfg)
+    check_resume(tmp_path, _compose(["experiment=sac_shaping", "budget=paper", "resume=true",
+                                     "logger.tracking_uri=sqlite:////elsewhere.db"]))  # volatile keys may change
+    changed = _compose(["experiment=sac_shaping", "budget=paper", "budget.total_steps=40000", "shaping.lambda_0=0.05"])
+    with pytest.raises(ValueError, match=r"changed keys: budget\.total_steps: 30000 -> 40000, shaping\.lambda_0: 0\.02 -> 0\.05"):
+        check_resume(tmp_path, changed)
+    with pytest.raises(ValueError, match=r"guidance\.t_guide"):
+        check_resume(tmp_path, _compose(["experiment=llm_sac_shaping", "budget=paper"]))
+    (tmp_path / IDENTITY_FILE).unlink()
+    with pytest.raises(FileNotFoundError, match="cannot be checked"):
+        check_resume(tmp_path, cfg)
+
+
+def test_identity_diff_lists_added_removed_and_changed_keys():
+    assert identity_diff({"a": {"b": 1, "c": 2}, "d": 1}, {"a": {"b": 1, "c": 3}, "e": 1}) == ["a.c", "d", "e"]
+
+
+def test_a_real_resume_under_a_changed_budget_fails_before_training(tmp_path):
+    """The whole command: a short run, then resume=true with another T_guide, refused with the key named."""
+    run_dir, uri = tmp_path / "run", f"sqlite:///{tmp_path}/mlflow.db"
+    args = [sys.executable, "-m", "prompted_explore.train", "experiment=heuristic_sac_shaping", "budget=quick",
+            "budget.total_steps=120", "budget.eval_every=60", "budget.eval_episodes=1", "budget.final_eval_episodes=1",
+            "budget.checkpoint_every=60", "guidance.t_guide=60", "algo.learning_starts=30", "algo.batch_size=16",
+            "logger.progress_bar=false", "logger.gif=false", f"logger.tracking_uri={uri}", f"hydra.run.dir={run_dir}"]
+    first = subprocess.run(args, cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert first.returncode == 0, first.stderr[-2000:]
+    assert json.loads((run_dir / IDENTITY_FILE).read_text())["identity"]["guidance"]["t_guide"] == 60
+    again = subprocess.run([*args, "guidance.t_guide=90", "resume=true"], cwd=tmp_path, capture_output=True, text=True,
+                           timeout=600)
+    assert again.returncode != 0
+    assert "resume=true refused" in again.stderr and "guidance.t_guide: 60 -> 90" in again.stderr
