@@ -179,15 +179,16 @@ def test_reproduce_runs_only_what_is_missing(tmp_path, monkeypatch):
     monkeypatch.setattr(reproduce, "TABLE_I", {"sac_shaping": "SAC + reward shaping (no LLM)"})
     uri = f"sqlite:///{tmp_path}/mlflow.db"
     tiny = ["budget.total_steps=100", "budget.eval_every=50", "budget.eval_episodes=2", "budget.final_eval_episodes=2",
-            "budget.checkpoint_every=0", "algo.learning_starts=50", "algo.batch_size=16", "logger.gif=false",
-            f"hydra.sweep.dir={tmp_path}/sweep"]
+            "budget.checkpoint_every=0", "algo.learning_starts=50", "algo.batch_size=16", "logger.gif=false"]
     launched = []
     real_launch = reproduce.launch
     monkeypatch.setattr(reproduce, "launch", lambda missing, *a: (launched.append(list(missing)), real_launch(missing, *a)))
     out = tmp_path / "results"
-    args = ["--profile", "tiny", "--parts", "table", "--tracking-uri", uri, "--out", str(out), "--n-jobs", "1", *tiny]
+    args = ["--profile", "tiny", "--parts", "table", "--tracking-uri", uri, "--out", str(out), "--n-jobs", "1",
+            "--runs-dir", str(tmp_path / "runs"), *tiny]
     assert reproduce.main(args) == 0
     assert launched == [[("sac_shaping", 0, ())]]
+    assert (tmp_path / "runs" / "quick" / "default" / "sac_shaping__seed0" / "identity.json").exists()
     for name in ("table1.md", "runs.csv", "meta.json", "summary.md", "time_to_success.png", "time_to_success.pdf"):
         assert (out / name).exists(), name
     # a second invocation finds the run by its config hash and launches nothing

@@ -14,6 +14,7 @@ from prompted_explore.run_identity import (
     composed_method,
     config_hash,
     identity_diff,
+    resume_wanted,
     write_identity,
 )
 from test_train import _compose
@@ -92,3 +93,20 @@ def test_a_real_resume_under_a_changed_budget_fails_before_training(tmp_path):
                            timeout=600)
     assert again.returncode != 0
     assert "resume=true refused" in again.stderr and "guidance.t_guide: 60 -> 90" in again.stderr
+
+
+def test_resume_auto_continues_only_its_own_checkpoint(tmp_path):
+    cfg = _compose(["experiment=sac_shaping", "budget=paper", "resume=auto"])
+    assert resume_wanted(cfg, tmp_path, has_checkpoint=False) is False  # nothing there: start
+    write_identity(tmp_path, cfg)
+    (tmp_path / "checkpoint").mkdir()
+    assert resume_wanted(cfg, tmp_path, has_checkpoint=True) is True
+    other = _compose(["experiment=sac_shaping", "budget=paper", "resume=auto", "seed=1"])
+    assert resume_wanted(other, tmp_path, has_checkpoint=True) is False  # another run's checkpoint: set aside
+    stale = tmp_path / f"stale-{config_hash(cfg)}"
+    assert (stale / "checkpoint").is_dir() and (stale / IDENTITY_FILE).exists()
+    assert not (tmp_path / "checkpoint").exists()
+    assert resume_wanted(_compose(["resume=true"]), tmp_path, has_checkpoint=True) is True
+    assert resume_wanted(_compose(["resume=false"]), tmp_path, has_checkpoint=True) is False
+    with pytest.raises(ValueError, match="true, false or auto"):
+        resume_wanted(_compose(["resume=sometimes"]), tmp_path, has_checkpoint=True)

@@ -144,7 +144,7 @@ def test_gate_reward_is_potential_based():
     assert r == pytest.approx(-0.1, abs=1e-6)
 
 
-def _kill_and_resume(tmp_path, overrides, killed_when, total):
+def _kill_and_resume(tmp_path, overrides, killed_when, total, resume="true"):
     """Start a real training process, SIGKILL it once ``killed_when(state.json)`` holds, resume it;
     returns (state at the kill, MLflow client, the run)."""
     import os
@@ -177,7 +177,7 @@ def _kill_and_resume(tmp_path, overrides, killed_when, total):
     from prompted_explore.agents.checkpoint import read_checkpoint
 
     killed = read_checkpoint(state.parent)  # (repairs a kill between its renames, as resume does)
-    done = subprocess.run([*args, "resume=true"], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=600)
+    done = subprocess.run([*args, f"resume={resume}"], cwd=tmp_path, env=env, capture_output=True, text=True, timeout=600)
     assert done.returncode == 0, done.stderr[-3000:]
     client = mlflow.tracking.MlflowClient(tracking_uri=uri)
     runs = client.search_runs([client.get_experiment_by_name("prompted-explore").experiment_id])
@@ -196,7 +196,7 @@ def test_resume_after_kill_continues_the_run_without_duplicate_metrics(tmp_path)
     killed, client, run = _kill_and_resume(
         tmp_path, ["experiment=heuristic_sac_shaping", "budget.checkpoint_every=150", "budget.eval_every=150",
                    "guidance.t_guide=200"],
-        lambda s: s["num_timesteps"] >= 300, total=600)
+        lambda s: s["num_timesteps"] >= 300, total=600, resume="auto")  # what make reproduce-table passes
     assert 300 <= killed["num_timesteps"] < 600
     assert any(k.startswith("losses/") for k in run.data.metrics)  # SB3's logger reaches MLflow after resume too
 

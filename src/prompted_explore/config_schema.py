@@ -128,7 +128,9 @@ class TrainConf:
     sweep: Optional[Any] = None
     method: str = MISSING
     seed: int = 0
-    resume: bool = False  # continue the run in paths.output_dir from its checkpoint (same MLflow run)
+    # true: continue the run in paths.output_dir from its checkpoint (same MLflow run); auto: continue
+    # when a checkpoint of this config is there, else start (run_identity.resume_wanted)
+    resume: Any = False
     run_name: str = MISSING
     variant: Optional[str] = None  # the calibration variant (conf/calib/), None for every other run
 

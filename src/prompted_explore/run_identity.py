@@ -11,13 +11,17 @@ Three checks, each made before any work is done:
   command line that contradicts the composition fails at start;
 * resume: ``resume=true`` continues a checkpoint only under the config that wrote it. The identity
   written at the run's start (``identity.json`` beside the checkpoint) is compared key by key, and a
-  changed budget, window or coefficient is refused with the keys named.
+  changed budget, window or coefficient is refused with the keys named. ``resume=auto`` (what
+  ``make reproduce-table`` passes) continues a checkpoint whose identity matches and otherwise starts
+  afresh, setting a stale checkpoint aside, so an interrupted reproduction loses at most the steps
+  since each run's last checkpoint.
 """
 
 from __future__ import annotations
 
 import hashlib
 import json
+import shutil
 from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf
@@ -116,3 +120,27 @@ def check_resume(out: Path, cfg: DictConfig) -> None:
     raise ValueError(f"resume=true refused: the checkpoint in {out} was written under another config "
                      f"(hash {recorded['config_hash']}, now {hash_identity(now)}); changed keys: {shown}{more}. "
                      "Resume with the original overrides, or start a new run (another run_name or resume=false)")
+
+
+def resume_wanted(cfg: DictConfig, out: Path, has_checkpoint: bool) -> bool:
+    """``resume``: false | true | auto. auto resumes when a checkpoint of this identity is on disk; one
+    of another identity is moved to ``stale-<its hash>/`` (kept, never continued) and the run starts afresh."""
+    mode = str(cfg.resume).lower()
+    if mode not in ("true", "false", "auto"):
+        raise ValueError(f"resume={cfg.resume!r}: use true, false or auto")
+    if mode != "auto":
+        return mode == "true"
+    path = Path(out) / IDENTITY_FILE
+    if not has_checkpoint:
+        return False
+    recorded = json.loads(path.read_text())["config_hash"] if path.exists() else "unknown"
+    if recorded == config_hash(cfg):
+        return True
+    stale = Path(out) / f"stale-{recorded}"
+    stale.mkdir(exist_ok=True)
+    for name in ("checkpoint", "checkpoint.old", IDENTITY_FILE):
+        if (Path(out) / name).exists():
+            shutil.move(str(Path(out) / name), str(stale / name))
+    print(f"resume=auto: the checkpoint in {out} belongs to another config ({recorded}); set aside in {stale}, "
+          "starting afresh", flush=True)
+    return False

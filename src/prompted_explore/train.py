@@ -16,7 +16,14 @@ import numpy as np
 from omegaconf import DictConfig, OmegaConf
 
 from prompted_explore.config_schema import register
-from prompted_explore.run_identity import VOLATILE, check_method, check_resume, config_hash, write_identity
+from prompted_explore.run_identity import (
+    VOLATILE,
+    check_method,
+    check_resume,
+    config_hash,
+    resume_wanted,
+    write_identity,
+)
 
 register()
 
@@ -228,8 +235,10 @@ def train(cfg: DictConfig) -> dict:
     total = cfg.budget.total_steps
     ckpt_dir = out / "checkpoint"
     every = cfg.budget.checkpoint_every
-    state = read_checkpoint(ckpt_dir) if cfg.resume else None
-    if cfg.resume and state is None:
+    state = read_checkpoint(ckpt_dir)
+    if not resume_wanted(cfg, out, state is not None):
+        state = None
+    elif state is None:
         raise FileNotFoundError(f"resume=true but there is no checkpoint in {ckpt_dir}")
     if state is not None:
         check_resume(out, cfg)  # the checkpoint continues only under the config that wrote it

@@ -9,7 +9,8 @@ reward), ``window`` (llm_sac_shaping at the profile's other T_guide values; T_gu
 SAC + shaping run). A run is identified by its resolved config (the ``config_hash`` tag, see
 ``run_identity.config_hash``): only runs without a FINISHED run of the same hash are launched, as one Hydra
 joblib multirun per set of overrides (methods x seeds, ``--n-jobs`` at a time), so a second
-invocation launches nothing. Written to
+invocation launches nothing. Runs live in ``--runs-dir``/<budget>/<overrides> and are launched with
+``resume=auto``: a reproduction killed midway continues each unfinished run from its last checkpoint. Written to
 ``--out``: table1.{md,csv,tex}, time_to_success.{png,pdf}, guidance_window.{png,pdf} with
 window.{md,csv}, ablation.{md,csv,tex}, runs.csv (per-run summary exported from MLflow), summary.md
 and meta.json (command, commit, wall time, seeds, what was launched).
@@ -98,7 +99,8 @@ def launch_order(methods: list[str]) -> list[str]:
     return sorted(methods, key=lambda m: LAUNCH_AFTER.get(m) in methods)
 
 
-def launch(missing: list[Job], profile: dict, extra: list[str], tracking_uri: str, n_jobs: int) -> None:
+def launch(missing: list[Job], profile: dict, extra: list[str], tracking_uri: str, n_jobs: int,
+           runs_dir: Path = ROOT / "outputs" / "reproduce") -> None:
     """One Hydra joblib multirun per set of extra overrides: methods x seeds run side by side,
     ``n_jobs`` at a time (methods missing the same seeds share a multirun)."""
     seeds_of: dict[tuple[tuple[str, ...], str], list[int]] = {}
@@ -108,9 +110,13 @@ def launch(missing: list[Job], profile: dict, extra: list[str], tracking_uri: st
     for (over, method), seeds in seeds_of.items():
         groups.setdefault((over, tuple(sorted(seeds))), []).append(method)
     for (over, seeds), methods in groups.items():
+        # a stable directory per profile and override set, and resume=auto: a reproduction killed midway
+        # continues each unfinished run from its last checkpoint when launched again
+        sweep_dir = Path(runs_dir) / profile["budget"] / ("_".join(over).replace("=", "-") or "default")
         cmd = [sys.executable, "-m", "prompted_explore.train", "-m", f"experiment={','.join(launch_order(methods))}",
                f"seed={','.join(map(str, seeds))}", f"budget={profile['budget']}", *over, "hydra/launcher=joblib",
-               f"hydra.launcher.n_jobs={n_jobs}", f"logger.tracking_uri={tracking_uri}", "logger.progress_bar=false", *extra]
+               f"hydra.launcher.n_jobs={n_jobs}", f"logger.tracking_uri={tracking_uri}", "logger.progress_bar=false",
+               f"hydra.sweep.dir={sweep_dir}", "resume=auto", *extra]
         print("launching:", " ".join(cmd[2:]), flush=True)
         subprocess.run(cmd, cwd=ROOT, check=True)
 
@@ -175,6 +181,8 @@ def main(argv=None) -> int:
     ap.add_argument("--experiment", default="prompted-explore")
     ap.add_argument("--out", type=Path, default=None)
     ap.add_argument("--n-jobs", type=int, default=2)
+    ap.add_argument("--runs-dir", type=Path, default=ROOT / "outputs" / "reproduce",
+                    help="the runs' output folders (stable: a second invocation resumes unfinished runs there)")
     ap.add_argument("--dry-run", action="store_true", help="list the missing runs, launch nothing")
     ap.add_argument("--build-only", action="store_true",
                     help="launch nothing: build the tables and figures from the runs the store already has")
@@ -194,7 +202,7 @@ def main(argv=None) -> int:
         return 0
     t0 = time.time()
     if missing and not args.build_only:
-        launch(missing, profile, args.overrides, args.tracking_uri, args.n_jobs)
+        launch(missing, profile, args.overrides, args.tracking_uri, args.n_jobs, args.runs_dir)
     out = args.out or ROOT / "experiments" / "results" / args.profile
     build_outputs(args.tracking_uri, args.experiment, jobs, planned, out, f"{args.profile} profile")
     commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
