@@ -3,14 +3,22 @@
     python experiments/eval_proposer.py --proposers random heuristic embedded [--per-level 20] [--json]
     python experiments/eval_proposer.py --proposers gpt-4o-mini            # needs OPENAI_API_KEY
     python experiments/eval_proposer.py --proposers openai/local --api-base http://127.0.0.1:8011/v1
+    python experiments/eval_proposer.py --proposers openai_text      # a base model behind /v1/completions
 
 A name is a config in conf/proposer/ (random, heuristic, embedded, embedded_full_vocab, gpt4o_mini, ...)
 or any litellm model string. For each scene: one proposal; JSON-valid (the answer satisfies the
 output contract), validator-pass, then the valid proposal is executed once: a grasp counts if the
 target is held and lifted, a push if it widens the target's free gap (the room of its best closing
 axis, min over the axis' two sides, grows by > 5 mm). Latency is per proposal after one warm-up
-call (which loads the model and fills the prompt-prefix cache). Writes Markdown and CSV under --out;
-with --json the last line is one JSON object keyed by proposer.
+call (which loads the model and fills the prompt-prefix cache).
+
+Two scene sets (``--scenes``): ``fresh`` — a freshly sampled scene per seed, no history, as a
+benchmark sees it; ``training`` — the states training asks about: the same kind of seeded scene after
+1-4 uniformly random primitives in the training action frame (blocks scattered by stray pushes,
+failed grasps in the history), each rolled out from its own seed and replayed to its last
+non-terminal state, so the set is reproducible. Every answer is also counted by reason
+(``proposers.reason_kind``), which explains a gap between the two sets. Writes Markdown and CSV under
+--out; with --json the last line is one JSON object keyed by "<proposer> [<set>]".
 """
 
 from __future__ import annotations
@@ -23,13 +31,46 @@ import tempfile
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 from prompted_explore.envs.env import PushGraspEnv
-from prompted_explore.envs.primitive_schema import primitive_to_action
 from prompted_explore.envs.scene import LEVELS
 from prompted_explore.guidance.factory import build_proposer, load_proposer_config
+from prompted_explore.guidance.proposers import reason_kind
 
-CONFIGS = {p.stem for p in (Path(__file__).resolve().parents[1] / "conf" / "proposer").glob("*.yaml")}
+ROOT = Path(__file__).resolve().parents[1]
+CONFIGS = {p.stem for p in (ROOT / "conf" / "proposer").glob("*.yaml")}
+SCENE_SETS = ("fresh", "training")
+TRAINING_ENV = ROOT / "conf" / "env" / "push_grasp.yaml"  # the action frame training acts in
+
+
+def fresh_states(env: PushGraspEnv, per_level: int, seed: int):
+    """(level, abstraction) of a freshly sampled scene per seed; the env is left in that state."""
+    for li, level in enumerate(LEVELS):
+        for i in range(per_level):
+            _, info = env.reset(seed=seed + 1000 * li + i, options={"occlusion": level})
+            yield level, info["abstraction"]
+
+
+def training_like_states(env: PushGraspEnv, per_level: int, seed: int):
+    """(level, abstraction) after 1-4 random primitives from a seeded scene, replayed to the last
+    state that is not terminal and still has its target (the env is left in that state)."""
+    for li, level in enumerate(LEVELS):
+        for i in range(per_level):
+            scene_seed = seed + 50_000 + 1000 * li + i
+            rng = np.random.default_rng(scene_seed)
+            actions = [rng.uniform(-1, 1, env.action_space.shape).astype(np.float32) for _ in range(1 + i % 4)]
+            _, info = env.reset(seed=scene_seed, options={"occlusion": level})
+            kept = 0
+            for a in actions:
+                _, _, term, trunc, nxt = env.step(a)
+                if term or trunc or nxt["abstraction"]["target"] is None:
+                    break
+                kept += 1
+            _, info = env.reset(seed=scene_seed, options={"occlusion": level})  # replay the kept prefix
+            for a in actions[:kept]:
+                _, _, _, _, info = env.step(a)
+            yield level, info["abstraction"]
 
 
 def free_gap(ab: dict) -> float:
@@ -42,35 +83,40 @@ def free_gap(ab: dict) -> float:
 
 def proposer_config(name: str, api_base: str | None) -> dict:
     if name in CONFIGS:
-        return load_proposer_config(name)
+        cfg = load_proposer_config(name)
+        if api_base and cfg.get("kind") == "llm" and not str(cfg["model"]).startswith("embedded/"):
+            cfg["api_base"] = api_base  # e.g. openai_text against the server given here
+        return cfg
     cfg = load_proposer_config("openai_compatible" if api_base else "gpt4o_mini")
     cfg.update(model=name, api_base=api_base, api_key_env=None if api_base else cfg.get("api_key_env"))
     return cfg
 
 
-def evaluate(name: str, cfg: dict, per_level: int, seed: int, workdir: Path) -> tuple[dict, list[dict]]:
-    env = PushGraspEnv()
-    proposer = build_proposer(cfg, workdir / name.replace("/", "_"), seed=seed)
+def evaluate(name: str, cfg: dict, per_level: int, seed: int, workdir: Path, scene_set: str = "fresh"
+             ) -> tuple[dict, list[dict]]:
+    env_cfg = yaml.safe_load(TRAINING_ENV.read_text()) if scene_set == "training" else {}
+    env = PushGraspEnv(config=env_cfg)
+    proposer = build_proposer(cfg, workdir / f"{name.replace('/', '_')}_{scene_set}", seed=seed)
     _, info = env.reset(seed=10_000 + seed)
     proposer.propose(info["abstraction"])  # warm-up: model load and prefix cache
+    states = training_like_states if scene_set == "training" else fresh_states
     rows = []
-    for li, level in enumerate(LEVELS):
-        for i in range(per_level):
-            _, info = env.reset(seed=seed + 1000 * li + i, options={"occlusion": level})
-            before = free_gap(info["abstraction"])
-            p = proposer.propose(info["abstraction"])
-            json_ok = p.primitive is not None or p.reason.startswith("validator")
-            row = {"proposer": name, "level": level, "json_valid": json_ok, "valid": p.valid, "reason": p.reason[:80],
-                   "primitive": p.primitive.name if p.primitive else "", "latency_s": p.latency_s,
-                   "tokens_in": p.tokens_in, "tokens_out": p.tokens_out, "cost_usd": p.cost_usd,
-                   "grasp_held": None, "push_widened": None}
-            if p.valid:
-                _, _, _, _, info2 = env.step(primitive_to_action(p.primitive))
-                if p.primitive.name == "grasp":
-                    row["grasp_held"] = bool(info2["success"])
-                else:
-                    row["push_widened"] = free_gap(info2["abstraction"]) > before + 0.005
-            rows.append(row)
+    for level, ab in states(env, per_level, seed):
+        before = free_gap(ab)
+        p = proposer.propose(ab)
+        json_ok = p.primitive is not None or p.reason.startswith("validator")
+        row = {"proposer": name, "scenes": scene_set, "level": level, "json_valid": json_ok, "valid": p.valid,
+               "reason": p.reason[:80], "reason_kind": reason_kind(p.reason), "history": len(ab["last_actions"]),
+               "primitive": p.primitive.name if p.primitive else "", "latency_s": p.latency_s,
+               "tokens_in": p.tokens_in, "tokens_out": p.tokens_out, "cost_usd": p.cost_usd,
+               "grasp_held": None, "push_widened": None}
+        if p.valid:  # executed in the env's own action frame
+            _, _, _, _, info2 = env.step(env.encode_primitive(p.primitive, np.zeros(4, dtype=np.float32)))
+            if p.primitive.name == "grasp":
+                row["grasp_held"] = bool(info2["success"])
+            else:
+                row["push_widened"] = free_gap(info2["abstraction"]) > before + 0.005
+        rows.append(row)
     proposer.close()
     env.close()
     return summarize(rows), rows
@@ -103,6 +149,10 @@ def summarize(rows: list[dict]) -> dict:
     for level in LEVELS:
         rs = [r for r in rows if r["level"] == level]
         out[f"useful_step_pct/{level}"] = pct([bool(r["grasp_held"] or r["push_widened"]) for r in rs])
+    kinds: dict[str, int] = {}
+    for r in rows:
+        kinds[r["reason_kind"]] = kinds.get(r["reason_kind"], 0) + 1
+    out["reasons"] = dict(sorted(kinds.items(), key=lambda kv: -kv[1]))
     return out
 
 
@@ -118,6 +168,9 @@ def markdown(results: dict) -> str:
             f"{s['latency_p50_s']:.3f} / {s['latency_p95_s']:.3f} | {s['tokens_in_mean']:.0f} / {s['tokens_out_mean']:.0f} "
             f"| {s['cost_usd_total']:.4f} |"
         )
+    lines += ["", "| proposer [scenes] | answers by reason (proposers.reason_kind) |", "|---|---|"]
+    for name, s in results.items():
+        lines.append(f"| {name} | " + ", ".join(f"{k} {v}" for k, v in s["reasons"].items()) + " |")
     return "\n".join(lines)
 
 
@@ -127,6 +180,7 @@ def main() -> int:
     ap.add_argument("--per-level", type=int, default=20)
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--api-base", default=None, help="OpenAI-compatible server for litellm model names")
+    ap.add_argument("--scenes", nargs="+", choices=SCENE_SETS, default=list(SCENE_SETS))
     ap.add_argument("--out", type=Path, default=Path("outputs/eval_proposer"))
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
@@ -134,9 +188,11 @@ def main() -> int:
     results, all_rows = {}, []
     with tempfile.TemporaryDirectory() as tmp:
         for name in args.proposers:
-            summary, rows = evaluate(name, proposer_config(name, args.api_base), args.per_level, args.seed, Path(tmp))
-            results[name] = summary
-            all_rows += rows
+            for scene_set in args.scenes:
+                summary, rows = evaluate(name, proposer_config(name, args.api_base), args.per_level, args.seed,
+                                         Path(tmp), scene_set)
+                results[f"{name} [{scene_set}]"] = summary
+                all_rows += rows
     md = markdown(results)
     (args.out / "proposers.md").write_text(md + "\n")
     with (args.out / "proposals.csv").open("w", newline="") as f:
@@ -144,7 +200,7 @@ def main() -> int:
         w.writeheader()
         w.writerows(all_rows)
     with (args.out / "summary.csv").open("w", newline="") as f:
-        keys = list(next(iter(results.values())))
+        keys = [k for k in next(iter(results.values())) if k != "reasons"]
         w = csv.writer(f)
         w.writerow(["proposer", *keys])
         for name, s in results.items():

@@ -160,3 +160,45 @@ def test_factory_scopes_the_cache_key_and_places_the_cache(tmp_path):
         build_proposer(bad, tmp_path / "emb_bad")
     for prop in (greedy, sampled, embedded, full):
         prop.close()
+
+
+def test_a_chat_answer_that_starts_with_a_newline_is_still_read():
+    """Chat endpoints get no newline stop (conf/proposer/openai_compatible.yaml), so an instruct model's
+    leading newline does not end its answer; the server's chat path itself is exercised against
+    llama_cpp.server in test_proposers_real.py."""
+    from prompted_explore.guidance.factory import load_proposer_config
+
+    assert load_proposer_config("openai_compatible")["stop"] is None
+    answer = '\n{"u":1,"x":0.65,"y":0.0,"z":0.025,"yaw":0.1}\n'
+    be = LiteLLMBackend(model="openai/gemma", api_base="http://127.0.0.1:9/v1", num_retries=0, timeout_s=5,
+                        extra={"mock_response": answer})
+    got = LLMProposer(be, PromptTemplate.load("compact_v1")).propose({"target": None, "blocks": [], "last_actions": []})
+    assert got.primitive is not None and got.primitive.name == "grasp", got.reason
+
+
+def test_the_text_endpoint_sends_the_flattened_few_shot_prompt(monkeypatch):
+    """endpoint=text calls litellm.text_completion with the one prompt the embedded base model gets."""
+    from prompted_explore.guidance.prompt import flatten
+
+    be = LiteLLMBackend(model="text-completion-openai/gemma", api_base="http://127.0.0.1:9/v1", endpoint="text",
+                        stop=["\n"], num_retries=0, timeout_s=5)
+    seen = {}
+
+    class _Choice:
+        text = ' {"u":0,"x":0.6,"y":0.05,"direction":3.1,"length":0.1}'
+
+    class _Resp:
+        choices = [_Choice()]
+        usage = None
+
+    def fake_text_completion(**kw):
+        seen.update(kw)
+        return _Resp()
+
+    monkeypatch.setattr(be._litellm, "text_completion", fake_text_completion)
+    msgs = PromptTemplate.load("compact_v1").messages({"target": None, "blocks": [], "last_actions": []})
+    out = be.complete(msgs)
+    assert seen["prompt"] == flatten(msgs) and "messages" not in seen and seen["stop"] == ["\n"]
+    assert out.text.startswith(' {"u":0') and be.sampling()["endpoint"] == "text"
+    with pytest.raises(ValueError, match="endpoint"):
+        LiteLLMBackend(model="x", endpoint="grpc")

@@ -144,3 +144,22 @@ def test_embedded_model_keeps_to_its_share_of_the_cpus(monkeypatch):
     assert llm.n_threads == 1 and llm.n_threads_batch == 1
     assert llm.context_params.n_threads == 1 and llm.context_params.n_threads_batch == 1
     llm.close()
+
+
+def test_text_endpoint_for_a_base_model_is_as_usable_as_the_embedded_path(llama_server, embedded, env, tmp_path):
+    """The packaged base model behind llama_cpp.server's /v1/completions (litellm text-completion-openai/):
+    on the same seeded scenes its validity is within 10 points of the embedded path's — and usable."""
+    scenes = [env.reset(seed=60 + i, options={"occlusion": lv})[1]["abstraction"]
+              for lv in ("low", "medium", "high") for i in range(4)]
+    cfg = load_proposer_config("openai_text")
+    cfg.update(model="text-completion-openai/gemma", api_base=llama_server)
+    prop = build_proposer(cfg, tmp_path)
+    served = [prop.propose(s) for s in scenes]
+    prop.close()
+    local = [embedded.propose(s) for s in scenes]
+    v_served = sum(p.valid for p in served) / len(scenes)
+    v_local = sum(p.valid for p in local) / len(scenes)
+    assert abs(v_served - v_local) <= 0.10, ([p.reason for p in served], [p.reason for p in local])
+    assert v_served >= 0.5, [p.reason for p in served]  # usable answers, not only a returned call
+    assert all(p.tokens_in > 100 and p.tokens_out > 5 for p in served if p.valid)
+

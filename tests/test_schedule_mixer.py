@@ -78,3 +78,45 @@ def test_mixer_coin_is_seeded_and_restorable():
     c = EpsilonGreedyMixer(CountingProposer(), EpsilonSchedule(t_guide=100), seed=0)
     c.load_state(state)
     assert [c.act(t, {}, pol).source for t in range(50, 100)] == rest_a
+
+
+class ScriptedProposer:  # a test double: answers with the given reasons in turn
+    def __init__(self, reasons):
+        self.reasons = list(reasons)
+
+    def propose(self, abstraction):
+        reason = self.reasons.pop(0)
+        prim = Primitive("grasp", {"x": 0.65, "y": 0.0, "z": 0.025, "yaw": 0.1})
+        return Proposal(prim if reason == "ok" else None, reason == "ok", reason, "stub")
+
+
+def test_mixer_counts_every_answer_by_reason_and_checkpoints_the_counts():
+    said = ["ok", "contract: field 'z': Field required", "ok", "validator/clearance: push starts within 0.005 m of block 4",
+            "contract: empty answer", "backend: timeout"]
+    mixer = EpsilonGreedyMixer(ScriptedProposer(said), EpsilonSchedule(t_guide=100, eps0=1.0, kind="constant"), seed=0)
+    assert mixer.valid_rate() is None
+    for t in range(len(said)):
+        mixer.act(t, {}, np.zeros(9, dtype=np.float32))
+    assert dict(mixer.reasons) == {"ok": 2, "contract/field_z": 1, "validator/clearance": 1, "contract/empty": 1,
+                                   "backend": 1}
+    assert mixer.valid_rate() == pytest.approx(2 / 6)
+    assert mixer.counts["fallback"] == 4
+    restored = EpsilonGreedyMixer(ScriptedProposer([]), EpsilonSchedule(t_guide=100), seed=1)
+    restored.load_state(mixer.state())
+    assert restored.reasons == mixer.reasons
+    old = {k: v for k, v in mixer.state().items() if k != "reasons"}  # a checkpoint from before the count
+    restored.load_state(old)
+    assert restored.reasons == {} and restored.valid_rate() is None
+
+
+@pytest.mark.parametrize("reason, kind", [
+    ("ok", "ok"), ("contract: field 'x': Field required", "contract/field_x"), ("contract: empty answer", "contract/empty"),
+    ("contract: 'u' must be the integer 0 or 1, got 2", "contract/u"), ("contract: no JSON object with a 'u' key", "contract/no_json"),
+    ("contract: non-finite parameter(s) x", "contract/non_finite"), ("contract: something new", "contract/other"),
+    ("validator/height: grasp height 0.010", "validator/height"), ("budget: 11 calls over the cap", "budget"),
+    ("backend: connection refused", "backend"), ("", "none"), ("weird", "other"),
+])
+def test_reason_kinds(reason, kind):
+    from prompted_explore.guidance.proposers import reason_kind
+
+    assert reason_kind(reason) == kind

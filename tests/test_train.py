@@ -86,6 +86,17 @@ def test_smoke_run_writes_the_named_metrics(tmp_path, experiment):
     if experiment != "sac_sparse":
         assert res["action_sources"]["llm"] > 0  # proposals were executed inside the window
         assert "proposals.jsonl" in arts and "train/llm_fallbacks" in data.metrics
+        assert 0.0 <= data.metrics["train/proposals_valid_rate"] <= 1.0
+        # the per-reason counts of the run agree with its proposal records, line by line
+        from collections import Counter
+
+        from prompted_explore.guidance.proposers import reason_kind
+
+        records = [json.loads(line) for line in (tmp_path / "run" / "proposals.jsonl").read_text().splitlines()]
+        reasons = json.loads((tmp_path / "run" / "proposal_reasons.json").read_text())
+        assert reasons == dict(Counter(reason_kind(r["reason"]) for r in records)) and "proposal_reasons.json" in arts
+        assert data.metrics["final/proposals_valid_rate"] == pytest.approx(reasons.get("ok", 0) / len(records))
+        assert all(data.metrics[f"final/proposals/{k}"] == v for k, v in reasons.items())
     else:
         assert res["action_sources"].get("llm", 0) == 0
 

@@ -337,6 +337,11 @@ def train(cfg: DictConfig) -> dict:
         # final/* only: eval/* and train/* at the last step come from the periodic callbacks
         final = {f"final/{k.split('/', 1)[1]}": v for k, v in metrics_from_summary(summary).items()}
         final["final/llm_actions"] = float(sources.get("llm", 0))
+        if mixer is not None and mixer.reasons:  # every answer of the run by reason (proposers.reason_kind)
+            final.update({f"final/proposals/{k}": float(v) for k, v in sorted(mixer.reasons.items())})
+            final["final/proposals_valid_rate"] = float(mixer.valid_rate())
+            (out / "proposal_reasons.json").write_text(json.dumps(dict(sorted(mixer.reasons.items())), indent=1))
+            mlflow.log_artifact(str(out / "proposal_reasons.json"))
         final["final/episodes"] = float(len(rows))
         BUFFER.write_missing([(k, v, total) for k, v in final.items()])  # once, even if a kill came after it
         import csv

@@ -83,6 +83,8 @@ class TrainingCallback(BaseCallback):
             mixer = getattr(self.model, "mixer", None)
             if mixer is not None:  # proposals asked for but not executable (outage, bad JSON, invalid)
                 metrics["train/llm_fallbacks"] = float(mixer.counts.get("fallback", 0))
+                if (rate := mixer.valid_rate()) is not None:
+                    metrics["train/proposals_valid_rate"] = float(rate)
             if self.recent:
                 metrics["train/success_rate"] = float(np.mean(self.recent))
             BUFFER.log(metrics, n)

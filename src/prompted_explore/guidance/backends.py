@@ -1,6 +1,9 @@
-"""LLM backends. Every call goes through ``litellm.completion``: the paper's GPT-4o mini, any
-OpenAI-compatible server (Ollama, vLLM, llama_cpp.server) via ``api_base``, and the embedded Gemma
-3 270M registered as a litellm custom provider (``embedded/...``).
+"""LLM backends. Every call goes through litellm: ``litellm.completion`` (chat) for the paper's GPT-4o
+mini, any OpenAI-compatible chat server (Ollama, vLLM, llama_cpp.server) via ``api_base``, and the
+embedded Gemma 3 270M registered as a litellm custom provider (``embedded/...``);
+``litellm.text_completion`` (``endpoint: text``) for a *base* model behind a server's /v1/completions
+(``text-completion-openai/<name>``): the chat messages are flattened into the one few-shot prompt the
+embedded path feeds its base model, because a chat endpoint wraps it in the model's chat template.
 
 ``import litellm`` is slow (~4 s) and can abort at interpreter exit unless
 ``LITELLM_LOCAL_MODEL_COST_MAP=True`` is set first; it is imported here only when a backend is built.
@@ -61,11 +64,14 @@ class LiteLLMBackend:
     num_retries: int = 2
     response_format: str | None = None  # None, "json_object" or "json_schema"
     stop: list[str] | None = None
+    endpoint: str = "chat"  # chat (messages) | text (one flattened prompt: base models behind /v1/completions)
     extra: dict = field(default_factory=dict)
 
     def __post_init__(self) -> None:
         if self.timeout_s <= 0:
             raise ValueError("timeout_s must be > 0 (litellm's own default is 6000 s)")
+        if self.endpoint not in ("chat", "text"):
+            raise ValueError(f"endpoint must be 'chat' or 'text', got {self.endpoint!r}")
         self._litellm = import_litellm()
         self._key = self._resolve_key()
 
@@ -95,22 +101,21 @@ class LiteLLMBackend:
             "max_tokens": self.max_tokens,
             "response_format": self.response_format,
             "stop": self.stop,
+            **({"endpoint": self.endpoint} if self.endpoint != "chat" else {}),
             **{k: v for k, v in self.extra.items() if k != "mock_response"},
         }
 
-    def complete(self, messages: list[dict], mock_response=None) -> Completion:
+    def _request(self, messages: list[dict], mock_response) -> dict:
         from prompted_explore.guidance.contract import contract_json_schema
 
-        lt = self._litellm
-        kwargs = dict(
-            model=self.model,
-            messages=messages,
-            temperature=self.temperature,
-            max_tokens=self.max_tokens,
-            timeout=self.timeout_s,
-            num_retries=self.num_retries,
-            **self.extra,
-        )
+        kwargs = dict(model=self.model, temperature=self.temperature, max_tokens=self.max_tokens,
+                      timeout=self.timeout_s, num_retries=self.num_retries, **self.extra)
+        if self.endpoint == "text":
+            from prompted_explore.guidance.prompt import flatten
+
+            kwargs["prompt"] = flatten(messages)
+        else:
+            kwargs["messages"] = messages
         if self.api_base:
             kwargs["api_base"] = self.api_base
         if self._key:
@@ -125,13 +130,19 @@ class LiteLLMBackend:
             kwargs["response_format"] = {"type": "json_object", "schema": contract_json_schema()}
         if mock_response is not None:
             kwargs["mock_response"] = mock_response
+        return kwargs
+
+    def complete(self, messages: list[dict], mock_response=None) -> Completion:
+        lt = self._litellm
+        kwargs = self._request(messages, mock_response)
         t0 = time.perf_counter()
         try:
-            resp = lt.completion(**kwargs)
+            resp = lt.text_completion(**kwargs) if self.endpoint == "text" else lt.completion(**kwargs)
         except Exception as err:  # noqa: BLE001 - litellm maps provider errors to many types
             raise BackendError(f"{type(err).__name__}: {err}") from err
         latency = time.perf_counter() - t0
-        text = resp.choices[0].message.content or ""
+        choice = resp.choices[0]
+        text = (choice.text if self.endpoint == "text" else choice.message.content) or ""
         usage = getattr(resp, "usage", None)
         t_in = int(getattr(usage, "prompt_tokens", 0) or 0)
         t_out = int(getattr(usage, "completion_tokens", 0) or 0)

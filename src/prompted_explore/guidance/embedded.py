@@ -25,6 +25,7 @@ import time
 from pathlib import Path
 
 from prompted_explore.guidance.backends import import_litellm
+from prompted_explore.guidance.prompt import flatten
 
 log = logging.getLogger(__name__)
 PROVIDER = "embedded"
@@ -43,11 +44,6 @@ def model_path() -> Path:
     if not target.exists():
         pkg.assemble(target)
     return target
-
-
-def flatten(messages: list[dict]) -> str:
-    """Chat messages -> one completion prompt for a *base* model (static system text first)."""
-    return "".join(m["content"] if m["role"] != "assistant" else m["content"] + "\n" for m in messages)
 
 
 CONCURRENT_JOBS_ENV = "PROMPTED_EXPLORE_CONCURRENT_JOBS"
@@ -78,14 +74,21 @@ def _load(path: Path, n_ctx: int, n_threads: int, seed: int):
 
 
 def make_handler(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = True, seed: int = 0,
-                 pruned_vocab: bool = True):
+                 pruned_vocab: bool = True, key_constraint: bool = False):
     """A litellm CustomLLM that runs the GGUF in-process (loaded on first use).
 
     Greedy answers come from the pruned-vocabulary copy of the model (:mod:`pruned_vocab`) when
     ``pruned_vocab`` and ``prompt_lookup`` are on; the full model is loaded only for a prompt with a
-    token outside that vocabulary, for sampling and for grammar-constrained decoding."""
+    token outside that vocabulary, for sampling and for grammar-constrained decoding. ``key_constraint``:
+    greedy decoding with the keys constrained to the primitive that ``u`` selected
+    (:class:`lookup_decoding.KeyConstraint`)."""
     litellm = import_litellm()
     from litellm import CustomLLM
+
+    def constraint():
+        from prompted_explore.guidance.lookup_decoding import KeyConstraint
+
+        return KeyConstraint() if key_constraint else None
 
     class EmbeddedLlama(CustomLLM):
         def __init__(self) -> None:
@@ -103,7 +106,7 @@ def make_handler(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = Tr
                 from prompted_explore.guidance.lookup_decoding import LookupGenerator
 
                 self._llm = _load(model_path(), n_ctx, n_threads, seed)
-                self._lookup = LookupGenerator(self._llm)
+                self._lookup = LookupGenerator(self._llm, constraint=constraint())
             return self._llm
 
         def _pruned_generator(self):
@@ -114,7 +117,7 @@ def make_handler(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = Tr
 
                 path, vocab = pruned_vocab.prepare(model_path(), vocabulary_text())
                 llm = _load(path, n_ctx, n_threads, seed)
-                self._pruned = (llm, LookupGenerator(llm, vocab=vocab), vocab)
+                self._pruned = (llm, LookupGenerator(llm, vocab=vocab, constraint=constraint()), vocab)
             return self._pruned[1]
 
         def _greedy(self, prompt: str, max_tokens: int) -> tuple[str, int, int]:
@@ -210,13 +213,13 @@ atexit.register(_close_all)
 
 
 def register(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = True, seed: int = 0,
-             pruned_vocab: bool = True):
+             pruned_vocab: bool = True, key_constraint: bool = False):
     """Register the provider with litellm (idempotent per configuration); local models cost 0."""
     litellm = import_litellm()
-    key = (n_threads, n_ctx, prompt_lookup, seed, pruned_vocab)
+    key = (n_threads, n_ctx, prompt_lookup, seed, pruned_vocab, key_constraint)
     with _lock:
         if key not in _registered:
-            _registered[key] = make_handler(n_threads, n_ctx, prompt_lookup, seed, pruned_vocab)
+            _registered[key] = make_handler(n_threads, n_ctx, prompt_lookup, seed, pruned_vocab, key_constraint)
         handler = _registered[key]
         others = [p for p in (litellm.custom_provider_map or []) if p.get("provider") != PROVIDER]
         litellm.custom_provider_map = [*others, {"provider": PROVIDER, "custom_handler": handler}]

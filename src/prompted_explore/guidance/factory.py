@@ -10,7 +10,7 @@ from prompted_explore.guidance.validator import Validator, ValidatorConfig
 
 LLM_KEYS = {
     "kind", "model", "api_base", "api_key_env", "prompt", "temperature", "max_tokens", "stop", "timeout_s",
-    "num_retries", "response_format", "max_calls", "max_cost_usd", "cache", "embedded",
+    "num_retries", "response_format", "max_calls", "max_cost_usd", "cache", "embedded", "endpoint",
 }
 
 
@@ -48,10 +48,13 @@ def build_proposer(cfg: dict, output_dir: str | Path | None = None, seed: int = 
         scope["weights"] = f"{weights.name}:{weights.stat().st_size}"
 
         emb = cfg.get("embedded") or {}
-        unknown_emb = set(emb) - {"n_threads", "n_ctx", "prompt_lookup", "pruned_vocab"}
+        unknown_emb = set(emb) - {"n_threads", "n_ctx", "prompt_lookup", "pruned_vocab", "key_constraint"}
         if unknown_emb:
             raise ValueError(f"unknown embedded option(s) {sorted(unknown_emb)}")
         prompt_lookup, pruned = bool(emb.get("prompt_lookup", True)), bool(emb.get("pruned_vocab", True))
+        keys = bool(emb.get("key_constraint", False)) and prompt_lookup and temperature == 0.0
+        if keys:
+            scope["decoding"] = "keys"  # constrained answers get their own cache entries
         if prompt_lookup and pruned and temperature == 0.0:
             # greedy answers come from the pruned-vocabulary model: its own cache entries, named by the
             # text its vocabulary is built from
@@ -62,7 +65,7 @@ def build_proposer(cfg: dict, output_dir: str | Path | None = None, seed: int = 
             scope["vocab"] = f"pruned:{digest}"
         embedded.register(
             n_threads=int(emb.get("n_threads", 2)), n_ctx=int(emb.get("n_ctx", 2048)),
-            prompt_lookup=prompt_lookup, seed=seed, pruned_vocab=pruned,
+            prompt_lookup=prompt_lookup, seed=seed, pruned_vocab=pruned, key_constraint=keys,
         )
     backend = LiteLLMBackend(
         model=model,
@@ -74,6 +77,7 @@ def build_proposer(cfg: dict, output_dir: str | Path | None = None, seed: int = 
         num_retries=int(cfg.get("num_retries", 2)),
         response_format=cfg.get("response_format"),
         stop=list(cfg["stop"]) if cfg.get("stop") else None,
+        endpoint=str(cfg.get("endpoint") or "chat"),
     )
     cache = None
     if cfg.get("cache", True) and (cache_path or out):

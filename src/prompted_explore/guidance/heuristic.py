@@ -42,6 +42,12 @@ def _back_face(abstraction: dict, side: dict) -> float:
     return best if best is not None else near + 0.04
 
 
+def jaw_yaw(yaw: float) -> float:
+    """A parallel jaw closes the same at yaw and yaw + pi: the equivalent yaw in the schema's [-pi/2, pi/2]
+    (a side's normal can point anywhere in (-pi, pi], and the validator rejects a yaw outside the range)."""
+    return math.remainder(float(yaw), math.pi)
+
+
 def grasp_candidates(abstraction: dict) -> list[Primitive]:
     """A grasp of the target along each free closing axis (empty when no axis is free)."""
     t = abstraction.get("target")
@@ -49,7 +55,7 @@ def grasp_candidates(abstraction: dict) -> list[Primitive]:
         return []
     x, y = t["position"]
     z = min(GRASP_HEIGHT, max(0.015, t["size"][2] / 2))
-    return [Primitive("grasp", {"x": x, "y": y, "z": z, "yaw": yaw}) for yaw in t["free_grasp_yaws"]]
+    return [Primitive("grasp", {"x": x, "y": y, "z": z, "yaw": jaw_yaw(yaw)}) for yaw in t["free_grasp_yaws"]]
 
 
 def push_candidates(abstraction: dict) -> list[Primitive]:
@@ -88,7 +94,7 @@ def fallback_grasp(abstraction: dict) -> Primitive:
     sides = t["sides"]
     k = int(np.argmax([min(sides[a]["gap"], sides[a + 2]["gap"]) for a in (0, 1)]))
     z = min(GRASP_HEIGHT, max(0.015, t["size"][2] / 2))
-    return Primitive("grasp", {"x": t["position"][0], "y": t["position"][1], "z": z, "yaw": sides[k]["normal_yaw"]})
+    return Primitive("grasp", {"x": t["position"][0], "y": t["position"][1], "z": z, "yaw": jaw_yaw(sides[k]["normal_yaw"])})
 
 
 def heuristic_primitive(abstraction: dict) -> Primitive | None:

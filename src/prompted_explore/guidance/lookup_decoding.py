@@ -27,7 +27,49 @@ token; measured slower than plain decoding for this model.)
 
 from __future__ import annotations
 
+import re
+
 import numpy as np
+
+# the contract's parameter keys per value of u (envs.primitive_schema: 1 = grasp, 0 = push)
+KEYS_OF_U = {"1": ("x", "y", "z", "yaw"), "0": ("x", "y", "direction", "length")}
+_U = re.compile(r'"u"\s*:\s*([01])\b')
+_IN_KEY = re.compile(r'[{,]\s*"([A-Za-z_]*)$')
+
+
+class KeyConstraint:
+    """Constrained decoding of the keys only: once ``"u"`` is written, a key the model opens must be one
+    of that primitive's keys (the embedded model's commonest contract failure is ``u: 1`` followed by
+    the push candidate's keys). Numbers and everything else stay the model's greedy choice; where the
+    greedy token already fits, the output is unchanged."""
+
+    def __init__(self, top_k: int = 64) -> None:
+        self.top_k = top_k
+
+    def keys(self, prefix: str) -> tuple[tuple[str, ...], str] | None:
+        """(allowed keys, the key written so far) when ``prefix`` ends inside a key after u, else None."""
+        u, at = _U.search(prefix), _IN_KEY.search(prefix)
+        if u is None or at is None or at.start() < u.end():
+            return None
+        return KEYS_OF_U[u.group(1)], at.group(1)
+
+    @staticmethod
+    def allows(keys: tuple[str, ...], partial: str, piece: str) -> bool:
+        """Whether ``piece`` continues the key ``partial`` towards (or closes it on) an allowed key."""
+        name, quote, _ = (partial + piece).partition('"')
+        return name in keys if quote else any(k.startswith(name) for k in keys)
+
+    def pick(self, row: np.ndarray, prefix: str, text_of) -> int:
+        """The greedy token of ``row``, or inside a key the best of the top-k that keeps it allowed."""
+        best = int(np.argmax(row))
+        at = self.keys(prefix)
+        if at is None or self.allows(*at, text_of(best)):
+            return best
+        top = np.argpartition(-row, self.top_k)[: self.top_k]
+        for tok in top[np.argsort(-row[top])]:
+            if self.allows(*at, text_of(int(tok))):
+                return int(tok)
+        return best
 
 
 def _occurrences(arr: np.ndarray, size: int) -> np.ndarray:
@@ -40,9 +82,11 @@ def _occurrences(arr: np.ndarray, size: int) -> np.ndarray:
 
 
 class LookupGenerator:
-    def __init__(self, llm, ngram: int = 4, max_draft: int = 48, opening_ngram: int = 3, vocab=None) -> None:
+    def __init__(self, llm, ngram: int = 4, max_draft: int = 48, opening_ngram: int = 3, vocab=None,
+                 constraint: KeyConstraint | None = None) -> None:
         self.llm = llm  # computes: its context, batch and logits
         self.vocab = vocab if vocab is not None else llm  # tokenises (a PrunedVocabulary maps ids)
+        self.constraint = constraint  # None: plain greedy choices
         self.ngram = ngram
         self.max_draft = max_draft
         self.opening_ngram = opening_ngram
@@ -103,6 +147,13 @@ class LookupGenerator:
                 return arr[start : start + self.max_draft].tolist()
         return []
 
+    def _choice(self, row: np.ndarray, out: list[int]) -> int:
+        """The next token: greedy, or the key constraint's pick given the answer so far."""
+        if self.constraint is None:
+            return int(np.argmax(row))
+        text = self.vocab.detokenize(out).decode("utf-8", errors="ignore")
+        return self.constraint.pick(row, text, lambda t: self.vocab.detokenize([t]).decode("utf-8", errors="ignore"))
+
     def _until_stop(self, draft: list[int], stop: bytes) -> list[int]:
         eos = self.vocab.token_eos()
         for i, tok in enumerate(draft):
@@ -130,15 +181,14 @@ class LookupGenerator:
         logits = self._decode(tokens[common:] + draft, common, n_logits=len(draft) + 1)
         pos = len(tokens)  # tokens before the draft; the KV cache holds them and the draft
         while True:
-            preds = np.argmax(logits, axis=1)
             accepted = 0
-            while accepted < len(draft) and int(preds[accepted]) == draft[accepted]:
+            while accepted < len(draft) and self._choice(logits[accepted], out) == draft[accepted]:
                 out.append(draft[accepted])
                 ctx.append(draft[accepted])
                 accepted += 1
             pos += accepted
             llm._ctx.kv_cache_seq_rm(-1, pos, -1)  # drop the rejected part of the draft
-            nxt = int(preds[accepted])
+            nxt = self._choice(logits[accepted], out)
             if len(out) >= max_tokens or nxt == eos or (stop_b in vocab.detokenize([nxt]) and out):
                 break
             out.append(nxt)

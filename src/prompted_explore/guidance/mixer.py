@@ -3,7 +3,9 @@
 With probability epsilon_t the mixer asks the proposer; a valid proposal is executed (source
 ``llm``), anything else — no proposal, an invalid one, a proposer outage — falls back to the policy's
 action (source ``policy``). The proposer is never called once epsilon_t is 0 (t >= T_guide). The
-coin comes from the mixer's own seeded generator.
+coin comes from the mixer's own seeded generator. ``reasons`` counts every answer by its reason
+(``proposers.reason_kind``: ok, contract/..., validator/<rule>, backend, budget): what the replay
+buffer was offered, per run, checkpointed with the coin.
 """
 
 from __future__ import annotations
@@ -16,6 +18,7 @@ from typing import Literal, Protocol
 import numpy as np
 
 from prompted_explore.envs.primitive_schema import Primitive, primitive_to_action
+from prompted_explore.guidance.proposers import reason_kind
 from prompted_explore.guidance.schedule import EpsilonSchedule
 
 Source = Literal["llm", "policy"]
@@ -42,6 +45,7 @@ class EpsilonGreedyMixer:
     schedule: EpsilonSchedule
     seed: int = 0
     counts: Counter = field(default_factory=Counter)
+    reasons: Counter = field(default_factory=Counter)
 
     def __post_init__(self) -> None:
         self.rng = np.random.default_rng(self.seed)
@@ -55,6 +59,7 @@ class EpsilonGreedyMixer:
             return MixDecision(np.asarray(policy_action, dtype=np.float32), "policy", eps, False)
         self.counts["asked"] += 1
         proposal = self.proposer.propose(abstraction)
+        self.reasons[reason_kind(getattr(proposal, "reason", None))] += 1
         prim = getattr(proposal, "primitive", None)
         if prim is None or not getattr(proposal, "valid", False):
             self.counts["fallback"] += 1
@@ -68,8 +73,14 @@ class EpsilonGreedyMixer:
 
     def state(self) -> dict:
         """RNG and counters, for checkpoints."""
-        return {"rng": self.rng.bit_generator.state, "counts": dict(self.counts)}
+        return {"rng": self.rng.bit_generator.state, "counts": dict(self.counts), "reasons": dict(self.reasons)}
+
+    def valid_rate(self) -> float | None:
+        """Share of the answers so far that were valid (None before the first)."""
+        n = sum(self.reasons.values())
+        return self.reasons.get("ok", 0) / n if n else None
 
     def load_state(self, state: dict) -> None:
         self.rng.bit_generator.state = state["rng"]
         self.counts = Counter(state["counts"])
+        self.reasons = Counter(state.get("reasons", {}))  # absent in checkpoints written before it was counted

@@ -18,8 +18,9 @@ from pathlib import Path
 import yaml
 
 from prompted_explore.envs.primitive_schema import schema_dict
-from prompted_explore.guidance.contract import format_answer
+from prompted_explore.guidance.contract import format_answer, parse_answer
 from prompted_explore.guidance.heuristic import fallback_grasp, grasp_candidates, push_candidates
+from prompted_explore.guidance.validator import Validator
 
 PROMPT_DIR = Path(__file__).resolve().parents[3] / "conf" / "prompt"
 
@@ -28,16 +29,26 @@ def _f(v: float) -> str:
     return f"{v:.3f}".rstrip("0").rstrip(".") if abs(v) >= 1e-4 else "0"
 
 
+_CHECK = Validator()  # the proposers' validator (default config, guidance.factory): candidates it rejects are never shown
+
+
+def _acceptable(prims: list, ab: dict, digits: int = 2) -> list:
+    """The candidates as written in the prompt (rounded to ``digits``) that the validator accepts."""
+    rounded = [parse_answer(format_answer(p, digits)) for p in prims]
+    return [p for p in rounded if _CHECK.check(p, ab).valid]
+
+
 def render_compact(ab: dict) -> str:
     """Few tokens, grounded options: the target, which sides are blocked, one grasp and one push
-    written out as contract JSON. A small model decides the mode and copies the numbers."""
+    written out as contract JSON. A small model decides the mode and copies the numbers. Only
+    candidates the validator accepts are offered (a copied candidate must not be refused)."""
     t = ab["target"]
     if t is None:
         return "target: gone\n"
     blocked = [s["side"] for s in t["sides"] if s["blocked"]]
-    grasps = grasp_candidates(ab)
-    grasp = grasps[0] if grasps else fallback_grasp(ab)
-    pushes = push_candidates(ab)
+    grasps = _acceptable(grasp_candidates(ab), ab)
+    grasp = grasps[0] if grasps else next(iter(_acceptable([fallback_grasp(ab)], ab)), None)
+    pushes = _acceptable(push_candidates(ab), ab)
     last = ab["last_actions"][0] if ab["last_actions"] else None
     if last is None:
         last_txt = "none"
@@ -47,7 +58,7 @@ def render_compact(ab: dict) -> str:
         last_txt = "push moved" if last["outcome"]["blocks_moved"] else "push missed"
     lines = [
         f"blocked sides {len(blocked)}/4, last {last_txt}",
-        f"grasp {'free' if grasps else 'blocked'}: {format_answer(grasp, 2)}",
+        f"grasp {'free' if grasps else 'blocked'}: {format_answer(grasp, 2) if grasp else 'none'}",
         f"push: {format_answer(pushes[0], 2) if pushes else 'none'}",
     ]
     return "\n".join(lines) + "\n"
@@ -67,7 +78,7 @@ RENDERERS: dict[str, Callable[[dict], str]] = {"compact": render_compact, "full"
 RENDERER_PHRASES = (
     "target: gone\n",
     "blocked sides 4/4, last none\nlast grasp held\nlast grasp failed\nlast push moved\nlast push missed\n",
-    "grasp free: {}\ngrasp blocked: {}\npush: none\n",
+    "grasp free: {}\ngrasp blocked: {}\ngrasp blocked: none\npush: none\n",
 )
 
 
@@ -123,6 +134,12 @@ class PromptTemplate:
             {"role": "system", "content": self.static_text()},
             {"role": "user", "content": self.user.replace("{scene}", scene)},
         ]
+
+
+def flatten(messages: list[dict]) -> str:
+    """Chat messages -> one completion prompt for a *base* model (static system text first): what the
+    embedded model and a server's text-completion endpoint are given."""
+    return "".join(m["content"] if m["role"] != "assistant" else m["content"] + "\n" for m in messages)
 
 
 def prompt_hash(messages: list[dict]) -> str:

@@ -48,6 +48,31 @@ class Proposal:
         return d
 
 
+CONTRACT_KINDS = (("empty answer", "empty"), ("field '", "field"), ("'u' must", "u"), ("no JSON", "no_json"),
+                  ("non-finite", "non_finite"), ("nests too deeply", "nesting"))
+
+
+def reason_kind(reason: str | None) -> str:
+    """A proposal's reason as a short, stable category for counting: ``ok``, ``validator/<rule>``,
+    ``contract/<what>`` (for a missing field: ``contract/field_<name>``), ``backend``, ``budget``."""
+    if not reason:
+        return "none"
+    if reason == "ok":
+        return "ok"
+    head, _, rest = reason.partition(":")
+    if head.startswith("validator/"):
+        return head
+    if head == "contract":
+        rest = rest.strip()
+        for needle, kind in CONTRACT_KINDS:
+            if rest.startswith(needle):
+                if kind == "field":
+                    return "contract/field_" + rest[len(needle):].split("'", 1)[0]
+                return f"contract/{kind}"
+        return "contract/other"
+    return head if head in ("backend", "budget") else "other"
+
+
 class BaseProposer:
     name = "base"
 
