@@ -1,0 +1,39 @@
+"""experiments/eval_proposer.py's training-like scene set: seeded, reproducible, and what training sees."""
+
+import importlib.util
+import json
+from pathlib import Path
+
+import yaml
+
+from prompted_explore.envs.env import PushGraspEnv
+
+SCRIPT = Path(__file__).resolve().parents[1] / "experiments" / "eval_proposer.py"
+
+
+def _module():
+    spec = importlib.util.spec_from_file_location("eval_proposer", SCRIPT)
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    return mod
+
+
+def test_training_like_states_are_reproducible_states_with_history():
+    mod = _module()
+    env = PushGraspEnv(config=yaml.safe_load(mod.TRAINING_ENV.read_text()))
+    first = [(lv, json.dumps(ab, sort_keys=True, default=str)) for lv, ab in mod.training_like_states(env, 4, seed=3)]
+    again = [(lv, json.dumps(ab, sort_keys=True, default=str)) for lv, ab in mod.training_like_states(env, 4, seed=3)]
+    env.close()
+    assert first == again and [lv for lv, _ in first] == ["low"] * 4 + ["medium"] * 4 + ["high"] * 4
+    states = [json.loads(a) for _, a in first]
+    assert all(s["target"] is not None for s in states)  # never a terminal state: there is something to propose
+    assert sum(len(s["last_actions"]) > 0 for s in states) >= 10  # a history, as during training
+
+
+def test_the_heuristic_is_scored_on_both_sets_with_reasons(tmp_path):
+    mod = _module()
+    for scene_set in mod.SCENE_SETS:
+        summary, rows = mod.evaluate("heuristic", mod.proposer_config("heuristic", None), 2, 0, tmp_path, scene_set)
+        assert summary["n"] == 6 and sum(summary["reasons"].values()) == 6
+        assert {r["scenes"] for r in rows} == {scene_set}
+    assert "| heuristic [fresh] |" in mod.markdown({"heuristic [fresh]": summary})
