@@ -110,3 +110,11 @@ def test_resume_auto_continues_only_its_own_checkpoint(tmp_path):
     assert resume_wanted(_compose(["resume=false"]), tmp_path, has_checkpoint=True) is False
     with pytest.raises(ValueError, match="true, false or auto"):
         resume_wanted(_compose(["resume=sometimes"]), tmp_path, has_checkpoint=True)
+
+
+def test_an_unguided_run_is_not_identified_by_the_proposer_it_never_calls():
+    base = config_hash(_compose(["experiment=sac_shaping"]))
+    assert config_hash(_compose(["experiment=sac_shaping", "proposer=heuristic"])) == base
+    assert config_hash(_compose(["experiment=sac_shaping", "proposer.max_tokens=32"])) == base
+    guided = config_hash(_compose(["experiment=llm_sac_shaping"]))
+    assert config_hash(_compose(["experiment=llm_sac_shaping", "proposer.max_tokens=32"])) != guided

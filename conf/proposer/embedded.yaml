@@ -1,5 +1,6 @@
 # Embedded default: Gemma 3 270M in-process (llama-cpp-python) through litellm's custom provider.
-# No key, no server. Greedy decoding with prompt-lookup drafting over a pruned vocabulary; the compact prompt.
+# No key, no server. Greedy decoding with prompt-lookup drafting over a pruned vocabulary, the answer's keys
+# constrained to the primitive u selected (chosen on experiments/eval_proposer.py, README); the compact prompt.
 kind: llm
 model: embedded/gemma-3-270m
 api_base: null
@@ -19,3 +20,4 @@ embedded:
   n_ctx: 2048
   prompt_lookup: true
   pruned_vocab: true       # greedy answers from a copy whose vocabulary keeps only our prompts' tokens (guidance/pruned_vocab.py)
+  key_constraint: true     # after "u", only that primitive's keys (guidance/lookup_decoding.KeyConstraint); numbers untouched

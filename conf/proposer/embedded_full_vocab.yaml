@@ -19,3 +19,4 @@ embedded:
   n_ctx: 2048
   prompt_lookup: true
   pruned_vocab: false
+  key_constraint: true     # as the default: the two differ only in the vocabulary

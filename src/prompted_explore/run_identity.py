@@ -32,12 +32,17 @@ PROPOSER_PREFIX = {"llm": "llm_", "heuristic": "heuristic_", "random": "random_"
 
 
 def identity(cfg: DictConfig) -> dict:
-    """The resolved config without the volatile keys (paths, logging, resume, Hydra, run name)."""
+    """The resolved config without the volatile keys (paths, logging, resume, Hydra, run name) and,
+    for an unguided run, without the proposer it never calls."""
     # drop the volatile keys before resolving: the same identity comes out inside a Hydra run and from a
     # plain compose (reproduce-table), where ${hydra:...} paths do not resolve
     kept = OmegaConf.create({k: cfg[k] for k in cfg if k not in VOLATILE})
     kept = OmegaConf.merge(kept, {})  # a detached copy: interpolations resolve within it
-    return OmegaConf.to_container(kept, resolve=True)
+    data = OmegaConf.to_container(kept, resolve=True)
+    guidance = data.get("guidance") or {}
+    if guidance.get("name") == "off" or int(guidance.get("t_guide") or 0) <= 0:
+        data.pop("proposer", None)  # never called: a proposer setting does not make another unguided run
+    return data
 
 
 def hash_identity(data: dict) -> str:

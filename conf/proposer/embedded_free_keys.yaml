@@ -1,5 +1,5 @@
-# Embedded Gemma 3 270M with the keys of its answer constrained to the primitive that u selected
-# (lookup_decoding.KeyConstraint); otherwise the embedded default. Compared in experiments/eval_proposer.py.
+# The embedded default without the key constraint (plain greedy decoding: the model may follow "u":1 with a
+# push's keys). Kept for comparison in experiments/eval_proposer.py; the default was chosen there.
 kind: llm
 model: embedded/gemma-3-270m
 api_base: null
@@ -19,4 +19,4 @@ embedded:
   n_ctx: 2048
   prompt_lookup: true
   pruned_vocab: true
-  key_constraint: true     # keys constrained to the primitive u selected (guidance/lookup_decoding.KeyConstraint)
+  key_constraint: false
