@@ -292,3 +292,14 @@ def test_hard_variant_options_restore_the_first_setting():
     default = _compose(["experiment=sac_shaping"])
     assert (default.env.action.frame, default.env.observation.scaling) == ("target", "none")
     assert (default.algo.gamma, str(default.algo.ent_coef), default.shaping.lambda_0) == (0.9, "0.01", 0.02)
+
+
+def test_the_final_evaluation_scene_folder_is_one_config_key(tmp_path):
+    from prompted_explore.train import check_consistency
+
+    cfg = _compose(["experiment=sac_shaping", "budget=paper"], tmp_path)
+    assert cfg.paths.eval_scenes == str(Path(cfg.paths.root) / "experiments" / "scenes")
+    check_consistency(cfg)  # the shipped folder is there
+    with pytest.raises(ValueError, match="paths.eval_scenes"):
+        check_consistency(_compose(["experiment=sac_shaping", "budget=paper", f"paths.eval_scenes={tmp_path}/none"],
+                                   tmp_path))

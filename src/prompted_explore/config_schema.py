@@ -96,6 +96,7 @@ class PathsConf:
     output_dir: str = MISSING
     proposal_cache: Optional[str] = None  # shared SQLite proposal cache; None: one per run
     low_level_snapshots: Optional[str] = None  # SAC-phase snapshots shared with the PPO gate; None: off
+    eval_scenes: Optional[str] = None  # scene files of the final evaluation (budget.eval_scene_files)
 
 
 @dataclass

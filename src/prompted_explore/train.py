@@ -115,6 +115,9 @@ def attach_mlflow_logger(model, step_offset: int = 0) -> None:
 def check_consistency(cfg: DictConfig) -> None:
     """Cross-group rules a schema cannot express; fail before any work is done."""
     check_method(cfg)
+    if cfg.budget.eval_scene_files and not (cfg.paths.eval_scenes and Path(cfg.paths.eval_scenes).is_dir()):
+        raise ValueError(f"budget.eval_scene_files needs the scene folder paths.eval_scenes ({cfg.paths.eval_scenes!r} "
+                         "is not a directory; experiments/make_scenes.py writes one)")
     if cfg.gate.enabled and cfg.algo.get("ppo") is None:
         raise ValueError("gate=ppo needs algo=ppo_gate (the gate's PPO hyperparameters); experiment=llm_sac_ppo_gate sets both")
     if not cfg.gate.enabled and cfg.algo.get("ppo") is not None:
@@ -332,7 +335,7 @@ def train(cfg: DictConfig) -> dict:
         else:
             policy = lambda obs, info: low_level.predict(obs, deterministic=True)[0]  # noqa: E731
         # final evaluation: deterministic, LLM off, unshaped reward, seeded scenes + the shipped scene files
-        scenes = load_scene_dir(Path(cfg.paths.root) / "experiments" / "scenes") if cfg.budget.eval_scene_files else []
+        scenes = load_scene_dir(Path(cfg.paths.eval_scenes)) if cfg.budget.eval_scene_files else []
         summary, rows = evaluate_policy(policy, eval_env, cfg.budget.final_eval_episodes, cfg.seed, scenes)
         # final/* only: eval/* and train/* at the last step come from the periodic callbacks
         final = {f"final/{k.split('/', 1)[1]}": v for k, v in metrics_from_summary(summary).items()}
