@@ -16,3 +16,23 @@ def test_secrets_are_masked_and_token_counts_are_not():
     assert flat["proposer.max_tokens"] == "64" and flat["proposer.tokenizer"] == "spm"
     assert flat["proposer.embedded.n_ctx"] == "2048" and flat["logger.token"] == ""
     assert all(v not in str(flat) for v in ("sk-123", "hf_x", "pw-777", "cs-888", "k2-999"))
+
+
+def test_artifacts_sit_beside_the_sqlite_store_not_in_the_working_directory(tmp_path, monkeypatch):
+    import mlflow
+
+    from prompted_explore.tracking.mlflow_store import prepare_store
+
+    elsewhere = tmp_path / "elsewhere"
+    elsewhere.mkdir()
+    monkeypatch.chdir(elsewhere)
+    uri = f"sqlite:///{tmp_path}/store/mlflow.db"
+    exp_id = prepare_store(uri, "prompted-explore")
+    assert prepare_store(uri, "prompted-explore") == exp_id  # idempotent
+    note = tmp_path / "note.txt"
+    note.write_text("hello")
+    with mlflow.start_run(experiment_id=exp_id) as run:
+        mlflow.log_artifact(str(note))
+    stored = list((tmp_path / "store" / "artifacts").rglob("note.txt"))
+    assert len(stored) == 1 and run.info.run_id in str(stored[0])
+    assert not (elsewhere / "mlruns").exists()

@@ -21,13 +21,27 @@ def import_mlflow():
 
 
 def prepare_store(tracking_uri: str, experiment: str) -> str:
-    """Create the SQLite file's folder, the store and the experiment; returns the experiment id."""
+    """Create the SQLite file's folder, the store and the experiment; returns the experiment id.
+
+    A new experiment in a SQLite store keeps its artifacts beside the file (``<folder>/artifacts``),
+    not in ``./mlruns`` of whatever directory the command was started from."""
     mlflow = import_mlflow()
+    artifacts = None
     if tracking_uri.startswith("sqlite:///"):
-        Path(tracking_uri[len("sqlite:///"):]).parent.mkdir(parents=True, exist_ok=True)
+        folder = Path(tracking_uri[len("sqlite:///"):]).resolve().parent
+        folder.mkdir(parents=True, exist_ok=True)
+        artifacts = (folder / "artifacts").as_uri()
     mlflow.set_tracking_uri(tracking_uri)
     exp = mlflow.get_experiment_by_name(experiment)
-    return exp.experiment_id if exp else mlflow.create_experiment(experiment)
+    if exp:
+        return exp.experiment_id
+    try:
+        return mlflow.create_experiment(experiment, artifact_location=artifacts)
+    except Exception:  # noqa: BLE001 - another job of the sweep created it first
+        exp = mlflow.get_experiment_by_name(experiment)
+        if exp is None:
+            raise
+        return exp.experiment_id
 
 
 def flatten(cfg: Mapping, prefix: str = "") -> dict[str, str]:
