@@ -29,6 +29,8 @@ def test_artifacts_sit_beside_the_sqlite_store_not_in_the_working_directory(tmp_
     uri = f"sqlite:///{tmp_path}/store/mlflow.db"
     exp_id = prepare_store(uri, "prompted-explore")
     assert prepare_store(uri, "prompted-explore") == exp_id  # idempotent
+    exp = mlflow.MlflowClient(tracking_uri=uri).get_experiment(exp_id)
+    assert exp.tags["mlflow.experimentKind"] == "custom_model_development"  # the UI opens on the runs
     note = tmp_path / "note.txt"
     note.write_text("hello")
     with mlflow.start_run(experiment_id=exp_id) as run:
@@ -36,3 +38,16 @@ def test_artifacts_sit_beside_the_sqlite_store_not_in_the_working_directory(tmp_
     stored = list((tmp_path / "store" / "artifacts").rglob("note.txt"))
     assert len(stored) == 1 and run.info.run_id in str(stored[0])
     assert not (elsewhere / "mlruns").exists()
+
+
+def test_an_existing_experiment_without_the_kind_tag_gets_it(tmp_path):
+    import mlflow
+
+    from prompted_explore.tracking.mlflow_store import prepare_store
+
+    uri = f"sqlite:///{tmp_path}/mlflow.db"
+    client = mlflow.MlflowClient(tracking_uri=uri)
+    exp_id = client.create_experiment("prompted-explore")  # as stores made before the tag were
+    assert "mlflow.experimentKind" not in client.get_experiment(exp_id).tags
+    assert prepare_store(uri, "prompted-explore") == exp_id
+    assert client.get_experiment(exp_id).tags["mlflow.experimentKind"] == "custom_model_development"

@@ -20,11 +20,17 @@ def import_mlflow():
     return mlflow
 
 
+# MLflow 3's UI opens an experiment on its GenAI (traces) page unless the experiment says it holds
+# model-training runs; this is MLflow's own experiment tag for that.
+EXPERIMENT_KIND, MODEL_TRAINING = "mlflow.experimentKind", "custom_model_development"
+
+
 def prepare_store(tracking_uri: str, experiment: str) -> str:
     """Create the SQLite file's folder, the store and the experiment; returns the experiment id.
 
     A new experiment in a SQLite store keeps its artifacts beside the file (``<folder>/artifacts``),
-    not in ``./mlruns`` of whatever directory the command was started from."""
+    not in ``./mlruns`` of whatever directory the command was started from. The experiment is tagged
+    as model training (``mlflow.experimentKind``), so the dashboard opens on its runs."""
     mlflow = import_mlflow()
     artifacts = None
     if tracking_uri.startswith("sqlite:///"):
@@ -33,15 +39,18 @@ def prepare_store(tracking_uri: str, experiment: str) -> str:
         artifacts = (folder / "artifacts").as_uri()
     mlflow.set_tracking_uri(tracking_uri)
     exp = mlflow.get_experiment_by_name(experiment)
-    if exp:
-        return exp.experiment_id
-    try:
-        return mlflow.create_experiment(experiment, artifact_location=artifacts)
-    except Exception:  # noqa: BLE001 - another job of the sweep created it first
-        exp = mlflow.get_experiment_by_name(experiment)
-        if exp is None:
-            raise
-        return exp.experiment_id
+    if exp is None:
+        try:
+            exp_id = mlflow.create_experiment(experiment, artifact_location=artifacts, tags={EXPERIMENT_KIND: MODEL_TRAINING})
+        except Exception:  # noqa: BLE001 - another job of the sweep created it first
+            exp = mlflow.get_experiment_by_name(experiment)
+            if exp is None:
+                raise
+        else:
+            return exp_id
+    if exp.tags.get(EXPERIMENT_KIND) != MODEL_TRAINING:  # a store made before the tag
+        mlflow.MlflowClient().set_experiment_tag(exp.experiment_id, EXPERIMENT_KIND, MODEL_TRAINING)
+    return exp.experiment_id
 
 
 def flatten(cfg: Mapping, prefix: str = "") -> dict[str, str]:
