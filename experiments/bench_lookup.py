@@ -11,7 +11,9 @@ scene by scene in one process (the machine's speed drifts; side by side is the o
 - ``lookup``: the current drafting policy (opening draft verified with the prompt, latest 4-gram,
   48-token drafts that end before the stop token) on the full model;
 - ``lookup_pruned``: the same policy on the pruned-vocabulary copy of the model
-  (``guidance.pruned_vocab``) — the embedded proposer's default — in its own llama context.
+  (``guidance.pruned_vocab``) in its own llama context;
+- ``lookup_pruned_keys``: that, with the answer's keys constrained to the primitive ``u`` selected
+  (``lookup_decoding.KeyConstraint``) — the embedded proposer's default — on the same context.
 
 Before every timed call the KV cache holds what the previous scene's prompt shares with this one (the
 static prefix and more), as in training. Prints per
@@ -31,7 +33,7 @@ import numpy as np
 from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.envs.scene import LEVELS
 from prompted_explore.guidance.embedded import flatten, model_path
-from prompted_explore.guidance.lookup_decoding import LookupGenerator
+from prompted_explore.guidance.lookup_decoding import KeyConstraint, LookupGenerator
 from prompted_explore.guidance.prompt import PromptTemplate, vocabulary_text
 from prompted_explore.guidance.pruned_vocab import prepare
 
@@ -72,6 +74,7 @@ def main() -> None:
     path, vocab = prepare(model_path(), vocabulary_text())
     small = Llama(model_path=str(path), **kw)
     gens["lookup_pruned"] = LookupGenerator(small, vocab=vocab)
+    gens["lookup_pruned_keys"] = LookupGenerator(small, vocab=vocab, constraint=KeyConstraint())
     for gen in (gens["plain"], gens["lookup_pruned"]):
         gen.generate(prompts[-1], 64)  # fill the static prefix of each context
     tokenized = {name: [gen.vocab.tokenize(p.encode("utf-8"), add_bos=True, special=False) for p in prompts]
