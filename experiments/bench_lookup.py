@@ -2,7 +2,7 @@
 
     python experiments/bench_lookup.py [--per-level 10] [--repeats 2] [--threads 2] [--json]
 
-Three policies of ``guidance.lookup_decoding.LookupGenerator`` on the same llama context, interleaved
+Decoding policies of ``guidance.lookup_decoding.LookupGenerator`` on two llama contexts, interleaved
 scene by scene in one process (the machine's speed drifts; side by side is the only fair way):
 
 - ``plain``: no drafting — one forward pass per answer token (plain greedy decoding);
