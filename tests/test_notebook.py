@@ -21,7 +21,7 @@ def test_analysis_notebook_executes(tmp_path, monkeypatch):
     NotebookClient(nb, timeout=300, kernel_name="python3", resources={"metadata": {"path": str(tmp_path)}}).execute()
     text = "\n".join(o.get("text", "") + str(o.get("data", {}).get("text/markdown", ""))
                      for c in nb.cells if c.cell_type == "code" for o in c.outputs)
-    assert "LLM+SAC + reward shaping | 3 | 90.0 ± 24.8" in text  # Table I from the fixture, by hand
+    assert "LLM+SAC + reward shaping | quick | 3 | 90.0 ± 24.8" in text  # Table I from the fixture, by hand (per budget)
     assert "| 1000 | 2 | 70.0 ± 254.1 |" in text  # the guidance-window row
     assert (tmp_path / "figs" / "time_to_success.png").stat().st_size > 1000
     assert (tmp_path / "figs" / "guidance_window.png").exists()
