@@ -303,3 +303,14 @@ def test_the_final_evaluation_scene_folder_is_one_config_key(tmp_path):
     with pytest.raises(ValueError, match="paths.eval_scenes"):
         check_consistency(_compose(["experiment=sac_shaping", "budget=paper", f"paths.eval_scenes={tmp_path}/none"],
                                    tmp_path))
+
+
+@pytest.mark.parametrize("name", sorted(p.stem for p in (CONF / "proposer").glob("*.yaml")))
+def test_a_proposer_config_reads_the_same_through_hydra_and_the_loader(name):
+    """Variants inherit from embedded.yaml (defaults list) and state only what they change; the
+    loader that eval_proposer and the tests use composes them as Hydra does."""
+    from prompted_explore.guidance.factory import load_proposer_config
+
+    assert load_proposer_config(name) == OmegaConf.to_container(_compose([f"proposer={name}"]).proposer, resolve=True)
+    if name.startswith("embedded_"):
+        assert "defaults" in (CONF / "proposer" / f"{name}.yaml").read_text()

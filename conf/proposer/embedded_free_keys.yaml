@@ -1,22 +1,7 @@
 # The embedded default without the key constraint (plain greedy decoding: the model may follow "u":1 with a
 # push's keys). Kept for comparison in experiments/eval_proposer.py; the default was chosen there.
-kind: llm
-model: embedded/gemma-3-270m
-api_base: null
-api_key_env: null
-prompt: compact_v1
-temperature: 0.0
-max_tokens: 64
-stop: ["\n"]
-timeout_s: 30
-num_retries: 0
-response_format: null      # json_schema: grammar-constrained decoding (measured ~2-3x slower here)
-max_calls: null            # call budget per run (null: unlimited)
-max_cost_usd: null         # cost budget per run
-cache: true                # SQLite proposal cache under the run's output folder
+defaults:
+  - embedded
+  - _self_
 embedded:
-  n_threads: 2
-  n_ctx: 2048
-  prompt_lookup: true
-  pruned_vocab: true
   key_constraint: false

@@ -1,20 +1,9 @@
-# Embedded Gemma with JSON-schema-constrained decoding (llama.cpp grammar): the contract is enforced while sampling.
-# Same model and prompt as embedded.yaml; slower (measured in the README).
-kind: llm
-model: embedded/gemma-3-270m
-api_base: null
-api_key_env: null
-prompt: compact_v1
-temperature: 0.0
-max_tokens: 64
+# The embedded model with grammar-constrained decoding (the contract's JSON schema): every answer parses,
+# ~10x slower here and the model then always grasps (README). The grammar path ignores the drafting options.
+defaults:
+  - embedded
+  - _self_
 stop: null
-timeout_s: 30
-num_retries: 0
-response_format: json_schema   # grammar-constrained decoding from the contract schema
-max_calls: null            # call budget per run (null: unlimited)
-max_cost_usd: null         # cost budget per run
-cache: true                # SQLite proposal cache under the run's output folder
+response_format: json_schema
 embedded:
-  n_threads: 2
-  n_ctx: 2048
-  prompt_lookup: true
+  key_constraint: false

@@ -95,11 +95,19 @@ def build_proposer(cfg: dict, output_dir: str | Path | None = None, seed: int = 
 
 
 def load_proposer_config(name_or_path: str) -> dict:
+    """A proposer config as Hydra composes it: a ``defaults`` list names configs of the same folder
+    that this one is merged over (``_self_`` last), so a variant states only what it changes."""
     import yaml
+    from omegaconf import OmegaConf
 
     path = Path(name_or_path)
     if not path.suffix:
         path = Path(__file__).resolve().parents[3] / "conf" / "proposer" / f"{name_or_path}.yaml"
     if not path.exists():
         raise FileNotFoundError(f"no proposer config {name_or_path!r} ({path})")
-    return yaml.safe_load(path.read_text())
+    data = yaml.safe_load(path.read_text()) or {}
+    parents = [d for d in data.pop("defaults", []) if d != "_self_"]
+    if not parents:
+        return data
+    merged = OmegaConf.merge(*(load_proposer_config(str(path.parent / f"{d}.yaml")) for d in parents), data)
+    return OmegaConf.to_container(merged)
