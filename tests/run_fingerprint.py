@@ -1,0 +1,93 @@
+"""Fingerprints of short runs, one per shape a run can take (guided SAC, SAC phase + gate, a gate over a
+given low level): every metric MLflow holds except wall-clock figures, the final result and the
+action counts. ``tests/test_run_fingerprint.py`` compares a fresh run with the committed
+``tests/fingerprints.json``, so a refactor of the run orchestration that changes what a seed produces
+fails loudly. After an *intended* change of behaviour regenerate it, and say so in the commit:
+
+    python tests/run_fingerprint.py --write
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import math
+from pathlib import Path
+
+from hydra import compose, initialize_config_dir
+from hydra.core.global_hydra import GlobalHydra
+from omegaconf import open_dict
+
+from prompted_explore.config_schema import register
+
+ROOT = Path(__file__).resolve().parents[1]
+FILE = Path(__file__).with_name("fingerprints.json")
+TINY = ["budget=quick", "budget.total_steps=240", "budget.eval_every=60", "budget.eval_episodes=2",
+        "budget.final_eval_episodes=3", "budget.checkpoint_every=120", "algo.learning_starts=40", "algo.batch_size=32",
+        "logger.log_every=60", "logger.progress_bar=false", "logger.gif=false"]
+GATE = ["experiment=llm_sac_ppo_gate", "proposer=heuristic", "algo.ppo.n_steps=64", "algo.ppo.batch_size=32",
+        "gate.low_level_fraction=0.5"]
+# name -> overrides; "{low_level}" is the gate run's own trained low level
+SHAPES = {
+    "guided_sac": ["experiment=heuristic_sac_shaping", "guidance.t_guide=100"],
+    "sac_then_gate": [*GATE, "guidance.t_guide=100"],
+    "gate_over_a_given_low_level": [*GATE, "guidance=off", "gate.low_level={low_level}"],
+}
+TIMING = ("perf/", "time/fps", "time/time_elapsed")  # wall-clock figures differ between any two runs
+
+
+def _cfg(overrides: list[str], tmp: Path, name: str):
+    register()
+    GlobalHydra.instance().clear()
+    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
+        cfg = compose("train", overrides=[*TINY, *overrides])
+    with open_dict(cfg):
+        cfg.paths.root = str(ROOT)
+        cfg.paths.output_dir = str(tmp / name)
+        cfg.paths.proposal_cache = str(tmp / "proposal_cache.sqlite")
+        cfg.paths.low_level_snapshots = None
+        cfg.logger.tracking_uri = f"sqlite:///{tmp}/mlflow.db"
+    return cfg
+
+
+def _value(v: float) -> float | str:
+    return v if math.isfinite(v) else str(v)  # JSON has no NaN
+
+
+def fingerprint(client, result: dict) -> dict:
+    run_id = result["run_id"]
+    keys = sorted(k for k in client.get_run(run_id).data.metrics if not k.startswith(TIMING))
+    return {
+        "metrics": {k: sorted([m.step, _value(m.value)] for m in client.get_metric_history(run_id, k)) for k in keys},
+        "success_rate": result["success_rate"], "avg_steps": _value(result["avg_steps"]),
+        "action_sources": dict(sorted(result["action_sources"].items())),
+    }
+
+
+def run_all(tmp: Path) -> dict:
+    import mlflow
+
+    from prompted_explore.train import train
+
+    out = {}
+    for name, overrides in SHAPES.items():
+        over = [o.replace("{low_level}", str(tmp / "sac_then_gate" / "low_level.zip")) for o in overrides]
+        result = train(_cfg(over, tmp, name))
+        out[name] = fingerprint(mlflow.tracking.MlflowClient(tracking_uri=f"sqlite:///{tmp}/mlflow.db"), result)
+    return out
+
+
+if __name__ == "__main__":
+    import tempfile
+
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--write", action="store_true", help=f"rewrite {FILE.name}")
+    args = ap.parse_args()
+    with tempfile.TemporaryDirectory() as d:
+        prints = run_all(Path(d))
+    text = json.dumps(prints, indent=1, sort_keys=True) + "\n"
+    if args.write:
+        FILE.write_text(text)
+        print(f"wrote {FILE}")
+    else:
+        print(text)
