@@ -2,7 +2,7 @@
 
     python experiments/bench_lookup.py [--per-level 10] [--repeats 2] [--threads 2] [--json]
 
-Decoding policies of ``guidance.lookup_decoding.LookupGenerator`` on two llama contexts, interleaved
+Decoding policies of ``guidance.embedded.lookup_decoding.LookupGenerator`` on two llama contexts, interleaved
 scene by scene in one process (the machine's speed drifts; side by side is the only fair way):
 
 - ``plain``: no drafting — one forward pass per answer token (plain greedy decoding);
@@ -11,7 +11,7 @@ scene by scene in one process (the machine's speed drifts; side by side is the o
 - ``lookup``: the current drafting policy (opening draft verified with the prompt, latest 4-gram,
   48-token drafts that end before the stop token) on the full model;
 - ``lookup_pruned``: the same policy on the pruned-vocabulary copy of the model
-  (``guidance.pruned_vocab``) in its own llama context;
+  (``guidance.embedded.pruned_vocab``) in its own llama context;
 - ``lookup_pruned_keys``: that, with the answer's keys constrained to the primitive ``u`` selected
   (``lookup_decoding.KeyConstraint``) — the embedded proposer's default — on the same context.
 
@@ -33,9 +33,9 @@ import numpy as np
 from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.envs.scene import LEVELS
 from prompted_explore.guidance.embedded import flatten, model_path
-from prompted_explore.guidance.lookup_decoding import KeyConstraint, LookupGenerator
+from prompted_explore.guidance.embedded.lookup_decoding import KeyConstraint, LookupGenerator
+from prompted_explore.guidance.embedded.pruned_vocab import prepare
 from prompted_explore.guidance.prompt import PromptTemplate, vocabulary_text
-from prompted_explore.guidance.pruned_vocab import prepare
 
 POLICIES = {
     "plain": dict(max_draft=0, opening_ngram=0),

@@ -47,7 +47,7 @@ def cfg_for(setting: str, steps: int, seed: int):
 def measure(setting: str, steps: int, seed: int) -> float:
     from stable_baselines3.common.callbacks import BaseCallback
 
-    from prompted_explore.train import build_env, build_mixer, build_model
+    from prompted_explore.run.builders import build_env, build_mixer, build_model
 
     cfg = cfg_for(setting, steps, seed)
     env = build_env(cfg, training=True)

@@ -33,12 +33,14 @@ def _steps(run, key):
 
 def _checkpoint_with_interval(tmp_path, run, steps):
     from prompted_explore.agents.checkpoint import write_checkpoint
+    from prompted_explore.agents.run_state import RunState
     from prompted_explore.tracking.metric_buffer import BUFFER
 
     for s in steps:
         BUFFER.log({"eval/success_rate": s / 1000, "train/epsilon": 1 - s / 1000}, s)
     metrics = BUFFER.take()
-    write_checkpoint(tmp_path / "checkpoint", None, run.info.run_id, steps[-1], steps[-1], {}, None, {}, metrics)
+    write_checkpoint(tmp_path / "checkpoint", RunState(run.info.run_id, num_timesteps=steps[-1], phase_timesteps=steps[-1]),
+                     None, metrics)
     return metrics
 
 
@@ -75,7 +77,7 @@ def test_a_kill_between_the_checkpoint_renames_resumes_from_the_previous_one(tmp
     ckpt = tmp_path / "checkpoint"
     ckpt.rename(tmp_path / "checkpoint.old")  # write_checkpoint's first rename done, the second not
     state = read_checkpoint(ckpt)
-    assert state is not None and state["num_timesteps"] == 100
+    assert state is not None and state.num_timesteps == 100
     assert json.loads((ckpt / "metrics.json").read_text())[0][2] == 100
     assert not (tmp_path / "checkpoint.old").exists()
 
@@ -84,3 +86,21 @@ def test_no_checkpoint_reads_as_none(tmp_path):
     from prompted_explore.agents.checkpoint import read_checkpoint
 
     assert read_checkpoint(tmp_path / "checkpoint") is None
+
+
+def test_the_run_state_reads_back_as_written_and_refuses_what_is_not_one(tmp_path):
+    from prompted_explore.agents.checkpoint import read_checkpoint, write_checkpoint
+    from prompted_explore.agents.run_state import GATE, RunState
+
+    state = RunState("r1", GATE, 350, 100, {"reached": {"0.5": 200}, "history": [{"step": 100}], "recent": [1.0]},
+                     {"rng": {"state": 2**100}, "counts": {"llm": 3}}, low_steps=250, sac_sources={"llm": 3},
+                     sac_history=[{"step": 100}], gate_env={"lambda": 0.1, "t": 350, "sources": {}})
+    write_checkpoint(tmp_path / "checkpoint", state)
+    assert read_checkpoint(tmp_path / "checkpoint") == state
+    boundary = RunState.boundary("r2", 250, {0.5: 200}, [{"step": 100}], {"llm": 3}, None)
+    assert (boundary.phase, boundary.phase_timesteps, boundary.low_steps) == (GATE, 0, 250)
+    assert boundary.callback == {"reached": {"0.5": 200}, "history": [], "recent": []}  # the gate's own callback
+    for text in ("{not json", "[]", '{"phase": "sac"}', '{"run_id": "x", "phase": "ppo"}'):
+        (tmp_path / "checkpoint" / "state.json").write_text(text)
+        with pytest.raises(ValueError, match="not a checkpoint of this project"):
+            read_checkpoint(tmp_path / "checkpoint")

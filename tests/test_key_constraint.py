@@ -2,7 +2,7 @@
 
 import numpy as np
 
-from prompted_explore.guidance.lookup_decoding import KeyConstraint
+from prompted_explore.guidance.embedded.lookup_decoding import KeyConstraint
 
 PIECES = ["x", "y", "z", "yaw", "direction", "dir", "length", '":', '":0.', "0", ".", ",", '"', "}", " "]
 

@@ -1,7 +1,6 @@
 """The PPO gate's SAC phase shared with llm_sac_shaping of the same seed: the key that decides when
 two runs share it, and a forked gate run equal to an unforked one, metric for metric."""
 
-import json
 from pathlib import Path
 
 import pytest
@@ -10,6 +9,7 @@ from hydra.core.global_hydra import GlobalHydra
 from omegaconf import open_dict
 
 from prompted_explore.agents.low_level_snapshot import sac_phase_key
+from prompted_explore.agents.run_state import RunState
 from prompted_explore.config_schema import register
 from prompted_explore.run_identity import VOLATILE
 
@@ -89,10 +89,9 @@ def test_no_finished_donor_means_no_fork(tmp_path):
             raise KeyError(run_id)
 
     assert find_snapshot(tmp_path / "absent", Client()) is None
-    whole = {"donor_run_id": "gone", "step": 1, "reached": {}, "history": [], "sources": {}, "mixer": None}
     (tmp_path / "s").mkdir()
     (tmp_path / "s" / "low_level.zip").write_bytes(b"")
-    (tmp_path / "s" / "snapshot.json").write_text(json.dumps(whole))
+    (tmp_path / "s" / "snapshot.json").write_text(RunState.boundary("gone", 1, {}, [], {}, None).to_json())
     assert find_snapshot(tmp_path / "s", Client()) is None  # its donor is not in this store
 
 
@@ -101,7 +100,7 @@ class _Finished:
         return type("Run", (), {"info": type("Info", (), {"status": "FINISHED"})()})()
 
 
-@pytest.mark.parametrize("text", ["{not json", "[]", '{"donor_run_id": "x"}', ""])
+@pytest.mark.parametrize("text", ["{not json", "[]", '{"donor_run_id": "x"}', '{"run_id": "x", "phase": "?"}', ""])
 def test_a_malformed_snapshot_is_ignored_not_fatal(tmp_path, text):
     from prompted_explore.agents.low_level_snapshot import find_snapshot
 
@@ -113,8 +112,8 @@ def test_a_malformed_snapshot_is_ignored_not_fatal(tmp_path, text):
 def test_a_snapshot_without_its_model_is_ignored(tmp_path):
     from prompted_explore.agents.low_level_snapshot import find_snapshot
 
-    whole = {"donor_run_id": "x", "step": 1, "reached": {}, "history": [], "sources": {}, "mixer": None}
-    (tmp_path / "snapshot.json").write_text(json.dumps(whole))
+    whole = RunState.boundary("x", 1, {}, [], {}, None)
+    (tmp_path / "snapshot.json").write_text(whole.to_json())
     assert find_snapshot(tmp_path, _Finished()) is None
     (tmp_path / "low_level.zip").write_bytes(b"")
     assert find_snapshot(tmp_path, _Finished()) == whole

@@ -156,7 +156,7 @@ def test_factory_scopes_the_cache_key_and_places_the_cache(tmp_path):
     full = build_proposer(full_cfg, tmp_path / "emb_full")
     assert "vocab" not in full.cache_scope and full.cache_scope["weights"] == embedded.cache_scope["weights"]
     bad = {**full_cfg, "embedded": {**full_cfg["embedded"], "prune": True}}
-    with pytest.raises(ValueError, match="unknown embedded option"):
+    with pytest.raises(ValueError, match=r"proposer\.embedded\.prune: Key 'prune' not in 'EmbeddedConf'"):
         build_proposer(bad, tmp_path / "emb_bad")
     for prop in (greedy, sampled, embedded, full):
         prop.close()

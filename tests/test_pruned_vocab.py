@@ -6,9 +6,9 @@ import numpy as np
 import pytest
 
 from prompted_explore.envs.scene import LEVELS
-from prompted_explore.guidance import pruned_vocab as pv
 from prompted_explore.guidance.embedded import flatten, model_path
-from prompted_explore.guidance.lookup_decoding import LookupGenerator
+from prompted_explore.guidance.embedded import pruned_vocab as pv
+from prompted_explore.guidance.embedded.lookup_decoding import LookupGenerator
 from prompted_explore.guidance.prompt import PromptTemplate, vocabulary_text
 
 

@@ -208,7 +208,7 @@ def test_resume_after_kill_continues_the_run_without_duplicate_metrics(tmp_path)
         tmp_path, ["experiment=heuristic_sac_shaping", "budget.checkpoint_every=150", "budget.eval_every=150",
                    "guidance.t_guide=200"],
         lambda s: s["num_timesteps"] >= 300, total=600, resume="auto")  # what make reproduce-table passes
-    assert 300 <= killed["num_timesteps"] < 600
+    assert 300 <= killed.num_timesteps < 600
     assert any(k.startswith("losses/") for k in run.data.metrics)  # SB3's logger reaches MLflow after resume too
 
 
@@ -218,11 +218,21 @@ def test_resume_after_kill_in_the_gate_phase(tmp_path):
                    "budget.checkpoint_every=100", "budget.eval_every=100", "gate.low_level_fraction=0.5",
                    "algo.ppo.n_steps=64", "algo.ppo.batch_size=32"],
         lambda s: s.get("phase") == "gate" and s["phase_timesteps"] >= 100, total=500)
-    assert killed["phase"] == "gate" and killed["low_steps"] == 250
-    assert 350 <= killed["num_timesteps"] < 500
+    assert killed.phase == "gate" and killed.low_steps == 250
+    assert 350 <= killed.num_timesteps < 500
     evals = [m.step for m in client.get_metric_history(run.info.run_id, "eval/success_rate")]
     assert sorted(evals) == [100, 200, 300, 400, 500]  # SAC phase, then the gate; none lost, none twice
     assert run.data.metrics["final/llm_actions"] > 0  # the SAC phase's guidance counts survived the kill
+
+
+def test_a_mistyped_proposer_key_fails_at_start_naming_it():
+    from prompted_explore.train import check_consistency
+
+    check_consistency(_compose(["experiment=llm_sac_shaping"]))
+    with pytest.raises(ValueError, match="max_tokens"):
+        check_consistency(_compose(["experiment=llm_sac_shaping", "proposer.max_tokens=many"]))
+    with pytest.raises(ValueError, match="n_thread"):
+        check_consistency(_compose(["experiment=llm_sac_shaping", "+proposer.embedded.n_thread=2"]))
 
 
 def test_gate_needs_its_algo():

@@ -19,5 +19,5 @@ embedded:
   n_threads: 2
   n_ctx: 2048
   prompt_lookup: true
-  pruned_vocab: true       # greedy answers from a copy whose vocabulary keeps only our prompts' tokens (guidance/pruned_vocab.py)
+  pruned_vocab: true       # greedy answers from a copy whose vocabulary keeps only our prompts' tokens (guidance/embedded/pruned_vocab.py)
   key_constraint: true     # after "u", only that primitive's keys (guidance/lookup_decoding.KeyConstraint); numbers untouched

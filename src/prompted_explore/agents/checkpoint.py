@@ -1,14 +1,15 @@
-"""Checkpoints of a run (model, replay buffer for SAC, guidance schedule/mixer and RNG state, callback
-state, MLflow run id, and the interval's metrics), written atomically every N env steps; the metrics
-go to MLflow only after the checkpoint that carries them is on disk (see tracking.metric_buffer)."""
+"""Checkpoints of a run: the model (and the replay buffer for SAC), the global RNG state, the typed run
+state (``agents.run_state.RunState``: counters, callback and mixer state, MLflow run id) and the
+interval's metrics, written atomically every N env steps; the metrics go to MLflow only after the
+checkpoint that carries them is on disk (see tracking.metric_buffer)."""
 
 from __future__ import annotations
 
 import json
 import pickle
 import random
-import shutil
 from collections.abc import Callable
+from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
@@ -16,10 +17,12 @@ import torch
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
+from prompted_explore.agents.run_state import RunState, atomic_dir, recover_dir
 from prompted_explore.tracking.metric_buffer import BUFFER
 
 STATE = "state.json"
 METRICS = "metrics.json"  # the interval's metrics, replayed on resume if MLflow lacks them
+RNG = "rng.pkl"
 
 
 def rng_state() -> dict:
@@ -37,70 +40,55 @@ def set_rng_state(state: dict) -> None:
 class CheckpointCallback(BaseCallback):
     """Every ``every`` env steps of the method: write a checkpoint, then commit the buffered metrics.
 
-    ``step_offset`` is the env steps an earlier phase already spent (the gate's SAC low level), so the
-    interval counts the method's env steps; ``extra`` adds phase-specific state (the gate's dual
-    variable and counters) to the checkpoint.
+    ``state_at(phase_steps)`` is the phase's run state after that many of its own steps; ``step_offset``
+    the env steps an earlier phase already spent (the gate's SAC low level), so the interval counts
+    the method's env steps.
     """
 
-    def __init__(self, directory: Path, every: int, run_id: str, training_cb, mixer=None, step_offset: int = 0,
-                 extra: Callable[[], dict] | None = None) -> None:
+    def __init__(self, directory: Path, every: int, state_at: Callable[[int], RunState], step_offset: int = 0) -> None:
         super().__init__()
         self.dir = Path(directory)
         self.every = every
-        self.run_id = run_id
-        self.training_cb = training_cb
-        self.mixer = mixer
+        self.state_at = state_at
         self.step_offset = step_offset
-        self.extra = extra
 
     def _on_step(self) -> bool:
         if self.every > 0 and (self.step_offset + self.num_timesteps) % self.every == 0:
             metrics = BUFFER.take()
-            self.save(metrics)
+            write_checkpoint(self.dir, self.state_at(self.num_timesteps), self.model, metrics)
             BUFFER.write(metrics)  # only now; a kill in between is repaired on resume (replay_metrics)
         return True
 
-    def save(self, metrics: list | None = None) -> None:
-        write_checkpoint(self.dir, self.model, self.run_id, self.step_offset + self.num_timesteps, self.num_timesteps,
-                         self.training_cb.state(), self.mixer, self.extra() if self.extra else {}, metrics)
+
+def write_checkpoint(directory: Path, state: RunState, model=None, metrics: list | None = None) -> None:
+    """Atomically replace ``directory`` with a checkpoint. ``model`` is None at a phase boundary (the
+    phase's model is saved beside the checkpoint); ``metrics`` are the (key, value, step) triples
+    logged since the previous checkpoint."""
+    with atomic_dir(directory) as tmp:
+        if model is not None:
+            model.save(tmp / "model.zip")
+            if isinstance(model, OffPolicyAlgorithm):
+                model.save_replay_buffer(tmp / "replay.pkl")
+        with (tmp / RNG).open("wb") as f:
+            pickle.dump({"rng": rng_state()}, f)
+        (tmp / METRICS).write_text(json.dumps(list(metrics or [])))
+        (tmp / STATE).write_text(state.to_json())
 
 
-def write_checkpoint(directory: Path, model, run_id: str, env_steps: int, phase_steps: int, callback_state: dict,
-                     mixer=None, extra: dict | None = None, metrics: list | None = None) -> None:
-    """Atomically replace ``directory`` with a checkpoint. ``model`` may be None (a phase boundary);
-    ``metrics`` are the (key, value, step) triples logged since the previous checkpoint."""
-    directory = Path(directory)
-    tmp = directory.with_name(directory.name + ".tmp")
-    shutil.rmtree(tmp, ignore_errors=True)
-    tmp.mkdir(parents=True)
-    if model is not None:
-        model.save(tmp / "model.zip")
-        if isinstance(model, OffPolicyAlgorithm):
-            model.save_replay_buffer(tmp / "replay.pkl")
-    with (tmp / "rng.pkl").open("wb") as f:
-        pickle.dump({"rng": rng_state(), "mixer": mixer.state() if mixer else None}, f)
-    (tmp / METRICS).write_text(json.dumps(list(metrics or [])))
-    (tmp / STATE).write_text(json.dumps({
-        "num_timesteps": env_steps, "phase_timesteps": phase_steps, "run_id": run_id, "callback": callback_state,
-        "phase": "sac", **(extra or {}),
-    }))
-    old = directory.with_name(directory.name + ".old")
-    shutil.rmtree(old, ignore_errors=True)
-    if directory.exists():
-        directory.rename(old)
-    tmp.rename(directory)
-    shutil.rmtree(old, ignore_errors=True)
-
-
-def read_checkpoint(directory: Path) -> dict | None:
-    directory = Path(directory)
-    old = directory.with_name(directory.name + ".old")
-    if not directory.exists() and old.exists():  # killed between write_checkpoint's two renames
-        old.rename(directory)  # the previous checkpoint; its successor's interval is regenerated
-    path = directory / STATE
+def read_checkpoint(directory: Path) -> RunState | None:
+    """The checkpoint's run state, or None when there is none. A kill between the checkpoint's two
+    renames leaves the previous one, which is put back (its successor's interval is regenerated)."""
+    path = recover_dir(directory) / STATE
     if not path.exists():
         return None
-    return json.loads(path.read_text())
+    try:
+        state = RunState.from_json(path.read_text())
+    except ValueError as err:
+        raise ValueError(f"{path} is not a checkpoint of this project ({err}); move the folder aside to start afresh") from err
+    if state.mixer is None and (path.parent / RNG).exists():  # written before the mixer state moved into state.json
+        with (path.parent / RNG).open("rb") as f:
+            state = replace(state, mixer=pickle.load(f).get("mixer"))
+    return state
 
 
 def replay_metrics(directory: Path) -> int:
@@ -112,26 +100,19 @@ def replay_metrics(directory: Path) -> int:
     return BUFFER.write_missing([tuple(m) for m in json.loads(path.read_text())])
 
 
-def restore_run_state(directory: Path, mixer, training_cb) -> dict:
-    """Restore RNG, mixer and callback state from a checkpoint; returns its state.json."""
-    directory = Path(directory)
-    state = read_checkpoint(directory)
-    with (directory / "rng.pkl").open("rb") as f:
-        extra = pickle.load(f)
-    set_rng_state(extra["rng"])
-    if mixer is not None and extra["mixer"] is not None:
-        mixer.load_state(extra["mixer"])
-    training_cb.load_state(state["callback"])
-    return state
-
-
-def restore(directory: Path, model_cls, env, mixer, training_cb):
-    """Load the model (and its replay buffer, if off-policy), then the run state, from a checkpoint."""
+def restore_model(directory: Path, model_cls, env):
+    """The checkpoint's model (with its replay buffer, if off-policy) and the global RNG state it saw."""
     directory = Path(directory)
     model = model_cls.load(directory / "model.zip", env=env, device="cpu")
     if (directory / "replay.pkl").exists():
         model.load_replay_buffer(directory / "replay.pkl")
-    if hasattr(model, "mixer"):
-        model.mixer = mixer
-    state = restore_run_state(directory, mixer, training_cb)
-    return model, state
+    with (directory / RNG).open("rb") as f:
+        set_rng_state(pickle.load(f)["rng"])
+    return model
+
+
+def continue_from(state: RunState, mixer, training_cb) -> None:
+    """Put the mixer and the training callback where ``state`` left them."""
+    if mixer is not None and state.mixer is not None:
+        mixer.load_state(state.mixer)
+    training_cb.load_state(state.callback)

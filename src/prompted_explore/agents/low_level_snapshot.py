@@ -3,41 +3,44 @@
 The gate method trains its SAC low level on the first ``gate.low_level_fraction`` of the budget
 exactly as ``llm_sac_shaping`` trains on its whole budget (same env, shaping, guidance, proposer,
 SAC hyperparameters and seed), so the two runs are one seeded trajectory up to that step. A SAC run
-that passes that step leaves a *snapshot* — the low level's weights after that step's update, the
-eval history, thresholds reached, action counts, mixer state and its proposal records — under
-``paths.low_level_snapshots``, keyed on everything that determines the SAC phase (``sac_phase_key``).
-A gate run with the same key, started after its donor has FINISHED in the same MLflow store, starts
-from the snapshot instead of retraining: it copies the donor's metrics up to that step into its own
-run, writes the phase-boundary checkpoint its own SAC phase would have written, and goes on exactly
-as a gate run resumed at the phase boundary (``tests/test_low_level_snapshot.py`` checks that a
-forked run's metrics equal an unforked one's). Without a finished donor it trains the SAC phase
-itself.
+that passes that step leaves a *snapshot* — the low level's weights after that step's update, its
+proposal records, and the run state the gate method has at its phase boundary (``RunState.boundary``:
+eval history, thresholds reached, action counts, mixer state) — under ``paths.low_level_snapshots``,
+keyed on everything that determines the SAC phase (``sac_phase_key``). A gate run with the same key,
+started after its donor has FINISHED in the same MLflow store, starts from the snapshot instead of
+retraining (``run.phases.ForkedSac``): it copies the donor's metrics up to that step into its own run,
+takes the snapshot's state as its own boundary checkpoint and trains the gate
+(``tests/test_low_level_snapshot.py`` checks that a forked run's metrics equal an unforked one's).
+Without a finished donor it trains the SAC phase itself.
 """
 
 from __future__ import annotations
 
-import copy
-import hashlib
-import json
+import logging
 import shutil
 from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf
 from stable_baselines3.common.callbacks import BaseCallback
 
+from prompted_explore.agents.run_state import RunState, atomic_dir
+from prompted_explore.run_identity import hash_identity
+
 STATE = "snapshot.json"
+MODEL = "low_level.zip"
+PROPOSALS = "proposals.jsonl"
 
 
 def sac_phase_key(cfg: DictConfig, step: int, commit: str, volatile: tuple[str, ...]) -> str:
     """What determines a SAC phase of ``step`` env steps: the run's config without the volatile keys,
     the method's name, the gate and the gate's PPO hyperparameters, plus the step and the code."""
     kept = OmegaConf.create({k: cfg[k] for k in cfg if k not in (*volatile, "method", "gate")})
-    kept = OmegaConf.merge(kept, {})
+    kept = OmegaConf.merge(kept, {})  # a detached copy: interpolations resolve within it
     data = OmegaConf.to_container(kept, resolve=True)
     data["algo"] = {k: v for k, v in data["algo"].items() if k not in ("name", "ppo")}
     data["sac_phase_steps"] = int(step)
     data["commit"] = commit
-    return hashlib.sha256(json.dumps(data, sort_keys=True, default=str).encode()).hexdigest()[:16]
+    return hash_identity(data)  # config_hash's recipe
 
 
 class SnapshotCallback(BaseCallback):
@@ -52,52 +55,39 @@ class SnapshotCallback(BaseCallback):
         self.training_cb = training_cb
         self.mixer = mixer
         self.proposals = Path(proposals)
-        self._state: dict | None = None
+        self._state: RunState | None = None
 
     def _on_step(self) -> bool:
         if self.num_timesteps == self.step:
-            self._state = {
-                "donor_run_id": self.run_id, "step": self.step,
-                "reached": {str(k): v for k, v in self.training_cb.reached.items()},
-                "history": copy.deepcopy(self.training_cb.history),
-                "sources": dict(self.model.action_sources),
-                "mixer": self.mixer.state() if self.mixer is not None else None,
-            }
+            # a deep copy of everything, through JSON: the live objects go on changing
+            self._state = RunState.from_json(RunState.boundary(
+                self.run_id, self.step, self.training_cb.reached, self.training_cb.history, self.model.action_sources,
+                self.mixer.state() if self.mixer is not None else None).to_json())
         elif self.num_timesteps == self.step + 1 and self._state is not None:
-            self._write()
+            with atomic_dir(self.dir) as tmp:
+                self.model.save(tmp / MODEL)
+                if self.proposals.exists():
+                    shutil.copyfile(self.proposals, tmp / PROPOSALS)
+                (tmp / STATE).write_text(self._state.to_json())
+            self._state = None
         return True
 
-    def _write(self) -> None:
-        tmp = self.dir.with_name(self.dir.name + ".tmp")
-        shutil.rmtree(tmp, ignore_errors=True)
-        tmp.mkdir(parents=True)
-        self.model.save(tmp / "low_level.zip")
-        if self.proposals.exists():
-            shutil.copyfile(self.proposals, tmp / "proposals.jsonl")
-        (tmp / STATE).write_text(json.dumps(self._state))
-        shutil.rmtree(self.dir, ignore_errors=True)
-        tmp.rename(self.dir)
-        self._state = None
 
-
-def find_snapshot(directory: Path, client) -> dict | None:
-    """The snapshot in ``directory`` if it is whole and its donor run has FINISHED in ``client``'s
-    store, else None (the gate then trains its own SAC phase; nothing is lost)."""
-    import logging
-
+def find_snapshot(directory: Path, client) -> RunState | None:
+    """The snapshot's run state (its ``run_id`` is the donor's) if the snapshot is whole and its donor
+    has FINISHED in ``client``'s store, else None (the gate then trains its own SAC phase; nothing is lost)."""
     path = Path(directory) / STATE
     if not path.exists():
         return None
     try:
-        snap = json.loads(path.read_text())
-        keys = {"donor_run_id", "step", "reached", "history", "sources", "mixer"}
-        if not isinstance(snap, dict) or not keys <= snap.keys() or not (Path(directory) / "low_level.zip").exists():
-            raise ValueError("incomplete snapshot")
+        snap = RunState.from_json(path.read_text())
+        if not (Path(directory) / MODEL).exists():
+            raise ValueError(f"no {MODEL}")
     except (OSError, ValueError) as err:
         logging.getLogger(__name__).warning("ignoring low-level snapshot %s (%s): training the SAC phase", directory, err)
         return None
     try:
-        status = client.get_run(snap["donor_run_id"]).info.status
+        status = client.get_run(snap.run_id).info.status
     except Exception:  # noqa: BLE001 - another store, or a deleted run: train the phase here
         return None
     return snap if status == "FINISHED" else None

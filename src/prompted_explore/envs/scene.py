@@ -349,29 +349,51 @@ class SceneSampler:
         return float(rng.uniform(*lo_hi))
 
     def _try(self, rng: np.random.Generator, level: OcclusionLevel, name: str) -> Scene | None:
+        """One draw of a scene of ``level``, or None when it came out as another level or overlapping.
+        The draws happen in a fixed order (target, sides, neighbours, distractors): a seed is a scene."""
+        target = self._target(rng)
+        sides, pushable = self._sides(rng, level)
+        blocks = [target]
+        self._add_neighbours(rng, blocks, sides, pushable)
+        self._add_distractors(rng, blocks, self._escape_lane(target, pushable))
+        for i in range(len(blocks)):
+            for j in range(i + 1, len(blocks)):
+                if rects_overlap(blocks[i].corners(), blocks[j].corners()):
+                    return None
+        if any(not (WORKSPACE_X[0] - 0.05 <= b.position[0] <= WORKSPACE_X[1] + 0.05) for b in blocks):
+            return None
+        scene = Scene(tuple(blocks), name, level)
+        return scene if scene_occlusion(scene, self.occ) == level else None
+
+    def _target(self, rng: np.random.Generator) -> Block:
         c = self.cfg
         s = self._u(rng, c.target_size)
         h = float(np.clip(s + rng.uniform(-0.005, 0.005), 0.04, 0.06))
         tyaw = float(rng.uniform(-math.pi / 4, math.pi / 4))
         tx, ty = self._u(rng, c.target_x), self._u(rng, c.target_y)
-        target = Block((s, s, h), (tx, ty), tyaw, True, TARGET_COLOR, 0.1, "target")
+        return Block((s, s, h), (tx, ty), tyaw, True, TARGET_COLOR, 0.1, "target")
+
+    @staticmethod
+    def _sides(rng: np.random.Generator, level: OcclusionLevel) -> tuple[list[int], int | None]:
+        """The target's blocked sides (0-3, in its frame) and its "pushable" neighbour: the one a
+        clearing push drives into the target — in high, the one opposite the free side; in medium with
+        adjacent sides, one of the two."""
         if level == "low":
-            sides: list[int] = []
-        elif level == "medium":
+            return [], None
+        if level == "medium":
             k = int(rng.integers(4))
             sides = [k, (k + 2) % 4] if rng.random() < 0.5 else [k, (k + 1) % 4]
-        else:
-            free = int(rng.integers(4))
-            sides = [k for k in range(4) if k != free]
-        blocks = [target]
-        # The "pushable" neighbour is the one a clearing push drives into the target: in high, the one
-        # opposite the free side; in medium with adjacent sides, one of the two. It must fit between
-        # its neighbours, or pushing it would drag them along and leave the target boxed in.
-        pushable = None
-        if level == "high":
-            pushable = (next(k for k in range(4) if k not in sides) + 2) % 4
-        elif level == "medium" and (sides[1] - sides[0]) % 2 == 1:
-            pushable = sides[int(rng.integers(2))]
+            return sides, (sides[int(rng.integers(2))] if (sides[1] - sides[0]) % 2 == 1 else None)
+        free = int(rng.integers(4))
+        return [k for k in range(4) if k != free], (free + 2) % 4
+
+    def _add_neighbours(self, rng: np.random.Generator, blocks: list[Block], sides: list[int],
+                        pushable: int | None) -> None:
+        """A neighbour on each blocked side. The pushable one must fit between its neighbours, or
+        pushing it would drag them along and leave the target boxed in."""
+        c, target = self.cfg, blocks[0]
+        s, h = target.size[0], target.size[2]
+        (tx, ty), tyaw = target.position, target.yaw
         gaps = {k: self._u(rng, c.neighbour_gap) for k in sides}
         for k in sides:
             gap = gaps[k]
@@ -391,46 +413,37 @@ class SceneSampler:
             d = s / 2 + gap + thick / 2
             cx = tx + d * math.cos(ang) - shift * math.sin(ang)
             cy = ty + d * math.sin(ang) + shift * math.cos(ang)
-            nb = Block(
-                (thick, length, h + self._u(rng, c.neighbour_extra_height)),
-                (cx, cy),
-                wrap_angle(ang),
-                False,
-                PALETTE[(len(blocks) - 1) % len(PALETTE)],
-                0.1,
-                f"block{len(blocks)}",
-            )
-            blocks.append(nb)
-        lane = None
-        if pushable is not None:
-            # keep the target's escape lane (away from the pushable neighbour) free of distractors
-            ang = tyaw + (pushable + 2) * math.pi / 2
-            lane = rect_corners(tx + (s / 2 + 0.09) * math.cos(ang), ty + (s / 2 + 0.09) * math.sin(ang), 0.09, s / 2 + 0.03, ang)
+            blocks.append(Block((thick, length, h + self._u(rng, c.neighbour_extra_height)), (cx, cy), wrap_angle(ang),
+                                False, PALETTE[(len(blocks) - 1) % len(PALETTE)], 0.1, f"block{len(blocks)}"))
+
+    @staticmethod
+    def _escape_lane(target: Block, pushable: int | None):
+        """The target's escape lane (away from the pushable neighbour), kept free of distractors."""
+        if pushable is None:
+            return None
+        s, (tx, ty) = target.size[0], target.position
+        ang = target.yaw + (pushable + 2) * math.pi / 2
+        return rect_corners(tx + (s / 2 + 0.09) * math.cos(ang), ty + (s / 2 + 0.09) * math.sin(ang), 0.09, s / 2 + 0.03, ang)
+
+    def _add_distractors(self, rng: np.random.Generator, blocks: list[Block], lane) -> None:
+        """Loose blocks elsewhere; they must not change the level (clear of every finger corridor)."""
+        c, target = self.cfg, blocks[0]
         n_extra = int(rng.integers(c.distractors[0], c.distractors[1] + 1))
-        n_extra = min(n_extra, MAX_BLOCKS - len(blocks))
-        for _ in range(n_extra):
+        for _ in range(min(n_extra, MAX_BLOCKS - len(blocks))):
             for _attempt in range(30):
                 size = (self._u(rng, (0.03, 0.06)), self._u(rng, (0.03, 0.08)), self._u(rng, c.block_height))
-                pos = (self._u(rng, (WORKSPACE_X[0] + 0.02, WORKSPACE_X[1] - 0.02)), self._u(rng, (WORKSPACE_Y[0] + 0.02, WORKSPACE_Y[1] - 0.02)))
+                pos = (self._u(rng, (WORKSPACE_X[0] + 0.02, WORKSPACE_X[1] - 0.02)),
+                       self._u(rng, (WORKSPACE_Y[0] + 0.02, WORKSPACE_Y[1] - 0.02)))
                 cand = Block(size, pos, float(rng.uniform(-math.pi, math.pi)), False,
                              PALETTE[(len(blocks) - 1) % len(PALETTE)], 0.1, f"block{len(blocks)}")
                 if any(rects_overlap(cand.corners(0.01), b.corners()) for b in blocks):
                     continue
                 if lane is not None and rects_overlap(cand.corners(), lane):
                     continue
-                # distractors must not change the level: keep them clear of every finger corridor
                 if any(blocked_sides(target, [cand], self._loose())):
                     continue
                 blocks.append(cand)
                 break
-        for i in range(len(blocks)):
-            for j in range(i + 1, len(blocks)):
-                if rects_overlap(blocks[i].corners(), blocks[j].corners()):
-                    return None
-        if any(not (WORKSPACE_X[0] - 0.05 <= b.position[0] <= WORKSPACE_X[1] + 0.05) for b in blocks):
-            return None
-        scene = Scene(tuple(blocks), name, level)
-        return scene if scene_occlusion(scene, self.occ) == level else None
 
     def _loose(self) -> OcclusionConfig:
         """A wider corridor for distractors, so they sit clearly outside the blocking distance."""

@@ -5,93 +5,65 @@ from __future__ import annotations
 import hashlib
 from pathlib import Path
 
+from prompted_explore.guidance.backends import LiteLLMBackend
+from prompted_explore.guidance.cache import ProposalCache
+from prompted_explore.guidance.prompt import PromptTemplate, vocabulary_text
+from prompted_explore.guidance.proposer_conf import (
+    HeuristicProposerConf,
+    LLMProposerConf,
+    RandomProposerConf,
+    proposer_conf,
+)
 from prompted_explore.guidance.proposers import BaseProposer, HeuristicProposer, LLMProposer, RandomProposer
 from prompted_explore.guidance.validator import Validator, ValidatorConfig
 
-LLM_KEYS = {
-    "kind", "model", "api_base", "api_key_env", "prompt", "temperature", "max_tokens", "stop", "timeout_s",
-    "num_retries", "response_format", "max_calls", "max_cost_usd", "cache", "embedded", "endpoint",
-}
 
-
-def build_proposer(cfg: dict, output_dir: str | Path | None = None, seed: int = 0, validator: Validator | None = None,
+def build_proposer(cfg, output_dir: str | Path | None = None, seed: int = 0, validator: Validator | None = None,
                    cache_path: str | Path | None = None) -> BaseProposer:
-    """``cache_path``: a proposal cache shared with other runs; None keeps one in ``output_dir``."""
-    cfg = dict(cfg)
-    kind = cfg.get("kind")
+    """A proposer from its config mapping (checked against its kind's dataclass, ``proposer_conf``).
+    ``cache_path``: a proposal cache shared with other runs; None keeps one in ``output_dir``."""
+    conf = proposer_conf(cfg)
     out = Path(output_dir) if output_dir else None
     log_path = out / "proposals.jsonl" if out else None
     validator = validator or Validator(ValidatorConfig())
-    if kind == "heuristic":
+    if isinstance(conf, HeuristicProposerConf):
         return HeuristicProposer(validator=validator, log_path=log_path)
-    if kind == "random":
-        return RandomProposer(seed=int(cfg.get("seed", 0)) + seed, validator=validator, log_path=log_path)
-    if kind != "llm":
-        raise ValueError(f"proposer kind must be 'llm', 'heuristic' or 'random', got {kind!r}")
-    unknown = set(cfg) - LLM_KEYS
-    if unknown:
-        raise ValueError(f"unknown proposer option(s) {sorted(unknown)}")
-    from prompted_explore.guidance.backends import LiteLLMBackend
-    from prompted_explore.guidance.cache import ProposalCache
-    from prompted_explore.guidance.prompt import PromptTemplate
-
-    model = cfg["model"]
-    temperature = float(cfg.get("temperature", 0.0))
+    if isinstance(conf, RandomProposerConf):
+        return RandomProposer(seed=conf.seed + seed, validator=validator, log_path=log_path)
     # What identifies an answer beyond model name, prompt and sampling: a sampled (T > 0) answer belongs
-    # to its run's seed, so a shared cache never hands one seed's draw to another; the embedded model
-    # is named by its weights file.
-    scope: dict = {"seed": seed} if temperature > 0 else {}
-    if model.startswith("embedded/"):
-        from prompted_explore.guidance import embedded
-
-        weights = embedded.model_path()
-        scope["weights"] = f"{weights.name}:{weights.stat().st_size}"
-
-        emb = cfg.get("embedded") or {}
-        unknown_emb = set(emb) - {"n_threads", "n_ctx", "prompt_lookup", "pruned_vocab", "key_constraint"}
-        if unknown_emb:
-            raise ValueError(f"unknown embedded option(s) {sorted(unknown_emb)}")
-        prompt_lookup, pruned = bool(emb.get("prompt_lookup", True)), bool(emb.get("pruned_vocab", True))
-        keys = bool(emb.get("key_constraint", False)) and prompt_lookup and temperature == 0.0
-        if keys:
-            scope["decoding"] = "keys"  # constrained answers get their own cache entries
-        if prompt_lookup and pruned and temperature == 0.0:
-            # greedy answers come from the pruned-vocabulary model: its own cache entries, named by the
-            # text its vocabulary is built from
-            from prompted_explore.guidance.prompt import vocabulary_text
-            from prompted_explore.guidance.pruned_vocab import FORMAT_VERSION
-
-            digest = hashlib.sha256(vocabulary_text() + f"v{FORMAT_VERSION}".encode()).hexdigest()[:12]
-            scope["vocab"] = f"pruned:{digest}"
-        embedded.register(
-            n_threads=int(emb.get("n_threads", 2)), n_ctx=int(emb.get("n_ctx", 2048)),
-            prompt_lookup=prompt_lookup, seed=seed, pruned_vocab=pruned, key_constraint=keys,
-        )
+    # to its run's seed, so a shared cache never hands one seed's draw to another.
+    scope: dict = {"seed": seed} if conf.temperature > 0 else {}
+    if conf.model.startswith("embedded/"):
+        scope.update(register_embedded(conf, seed))
     backend = LiteLLMBackend(
-        model=model,
-        api_base=cfg.get("api_base"),
-        api_key_env=cfg.get("api_key_env"),
-        temperature=temperature,
-        max_tokens=int(cfg.get("max_tokens", 64)),
-        timeout_s=float(cfg.get("timeout_s", 30)),
-        num_retries=int(cfg.get("num_retries", 2)),
-        response_format=cfg.get("response_format"),
-        stop=list(cfg["stop"]) if cfg.get("stop") else None,
-        endpoint=str(cfg.get("endpoint") or "chat"),
+        model=conf.model, api_base=conf.api_base, api_key_env=conf.api_key_env, temperature=conf.temperature,
+        max_tokens=conf.max_tokens, timeout_s=conf.timeout_s, num_retries=conf.num_retries,
+        response_format=conf.response_format, stop=list(conf.stop) if conf.stop else None, endpoint=conf.endpoint,
     )
-    cache = None
-    if cfg.get("cache", True) and (cache_path or out):
-        cache = ProposalCache(cache_path or out / "proposal_cache.sqlite")
-    return LLMProposer(
-        backend,
-        PromptTemplate.load(cfg.get("prompt", "compact_v1")),
-        validator=validator,
-        cache=cache,
-        cache_scope=scope,
-        log_path=log_path,
-        max_calls=cfg.get("max_calls"),
-        max_cost_usd=cfg.get("max_cost_usd"),
-    )
+    cache = ProposalCache(cache_path or out / "proposal_cache.sqlite") if conf.cache and (cache_path or out) else None
+    return LLMProposer(backend, PromptTemplate.load(conf.prompt), validator=validator, cache=cache, cache_scope=scope,
+                       log_path=log_path, max_calls=conf.max_calls, max_cost_usd=conf.max_cost_usd)
+
+
+def register_embedded(conf: LLMProposerConf, seed: int) -> dict:
+    """Register the in-process model with litellm; returns what names its answers in the cache: the
+    weights file, and the decoding (key constraint, pruned vocabulary) that shapes greedy answers."""
+    from prompted_explore.guidance import embedded
+    from prompted_explore.guidance.embedded.pruned_vocab import FORMAT_VERSION
+
+    weights, emb, greedy = embedded.model_path(), conf.embedded, conf.temperature == 0.0
+    scope = {"weights": f"{weights.name}:{weights.stat().st_size}"}
+    keys = emb.key_constraint and emb.prompt_lookup and greedy
+    if keys:
+        scope["decoding"] = "keys"  # constrained answers get their own cache entries
+    if emb.prompt_lookup and emb.pruned_vocab and greedy:
+        # greedy answers come from the pruned-vocabulary model: its own cache entries, named by the
+        # text its vocabulary is built from
+        digest = hashlib.sha256(vocabulary_text() + f"v{FORMAT_VERSION}".encode()).hexdigest()[:12]
+        scope["vocab"] = f"pruned:{digest}"
+    embedded.register(n_threads=emb.n_threads, n_ctx=emb.n_ctx, prompt_lookup=emb.prompt_lookup, seed=seed,
+                      pruned_vocab=emb.pruned_vocab, key_constraint=keys)
+    return scope
 
 
 def load_proposer_config(name_or_path: str) -> dict:

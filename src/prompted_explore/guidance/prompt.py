@@ -72,7 +72,7 @@ def render_full(ab: dict) -> str:
 RENDERERS: dict[str, Callable[[dict], str]] = {"compact": render_compact, "full": render_full}
 
 # The words the renderers write besides numbers and the templates' own text, in context; the embedded
-# model's pruned vocabulary (guidance.pruned_vocab) keeps their tokens. A scene with a token outside
+# model's pruned vocabulary (guidance.embedded.pruned_vocab) keeps their tokens. A scene with a token outside
 # it still works (the full model answers that call), only slower. tests/test_pruned_vocab.py checks
 # that real scenes stay inside.
 RENDERER_PHRASES = (

@@ -13,6 +13,8 @@ from typing import Any
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig
 
+from prompted_explore.cpu_share import CONCURRENT_JOBS_ENV
+
 PARENT_ENV = "PROMPTED_EXPLORE_PARENT_RUN_ID"
 
 
@@ -49,8 +51,6 @@ class MLflowSweepCallback(Callback):
         os.environ[PARENT_ENV] = self.parent_id
         n_jobs = OmegaConf.select(config, "hydra.launcher.n_jobs")
         if isinstance(n_jobs, int) and n_jobs > 1:  # local parallel jobs share the CPUs (embedded LLM threads)
-            from prompted_explore.guidance.embedded import CONCURRENT_JOBS_ENV
-
             os.environ[CONCURRENT_JOBS_ENV] = str(n_jobs)
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
@@ -62,6 +62,4 @@ class MLflowSweepCallback(Callback):
         client = import_mlflow().tracking.MlflowClient(tracking_uri=_tracking_uri(config))
         client.set_terminated(self.parent_id)
         os.environ.pop(PARENT_ENV, None)
-        from prompted_explore.guidance.embedded import CONCURRENT_JOBS_ENV
-
         os.environ.pop(CONCURRENT_JOBS_ENV, None)

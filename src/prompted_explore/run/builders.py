@@ -1,0 +1,94 @@
+"""What a run is built from, each from its config group: the training and evaluation envs, the
+guidance mixer and its proposer, the guided SAC, a given low level, and SB3's logger into MLflow."""
+
+from __future__ import annotations
+
+import subprocess
+from pathlib import Path
+
+import torch
+from omegaconf import DictConfig, OmegaConf
+from stable_baselines3 import SAC
+from stable_baselines3.common.logger import Logger
+from stable_baselines3.common.monitor import Monitor
+
+from prompted_explore.agents.guided_sac import GuidedSAC
+from prompted_explore.envs.env import PushGraspEnv
+from prompted_explore.guidance.factory import build_proposer
+from prompted_explore.guidance.mixer import EpsilonGreedyMixer
+from prompted_explore.guidance.schedule import EpsilonSchedule
+from prompted_explore.shaping import PushFirstConfig, PushFirstShaping
+from prompted_explore.tracking.mlflow_store import import_mlflow
+from prompted_explore.tracking.sb3_writer import MLflowOutputFormat
+
+
+def build_env(cfg: DictConfig, training: bool):
+    """The training env (Eq. (1) shaping when enabled, SB3's Monitor) or the bare evaluation env:
+    unshaped task reward, no scene files (evaluation picks its scenes explicitly)."""
+    env_cfg = OmegaConf.to_container(cfg.env, resolve=True)
+    if not training:
+        env_cfg["scene_files"] = []
+    env = PushGraspEnv(config=env_cfg)
+    if not training:
+        return env
+    if cfg.shaping.enabled:
+        params = {k: v for k, v in OmegaConf.to_container(cfg.shaping, resolve=True, throw_on_missing=True).items()
+                  if k not in ("name", "enabled")}
+        env = PushFirstShaping(env, PushFirstConfig(**params))
+    return Monitor(env)
+
+
+def build_mixer(cfg: DictConfig, output_dir: Path):
+    """The ε-greedy mixer and its proposer, or (None, None) when the guidance window is closed."""
+    if cfg.guidance.t_guide <= 0:
+        return None, None
+    proposer = build_proposer(OmegaConf.to_container(cfg.proposer, resolve=True), output_dir, seed=cfg.seed,
+                              cache_path=cfg.paths.get("proposal_cache"))
+    schedule = EpsilonSchedule(cfg.guidance.t_guide, cfg.guidance.eps0, cfg.guidance.schedule)
+    return EpsilonGreedyMixer(proposer, schedule, seed=cfg.seed + 17), proposer
+
+
+def build_model(cfg: DictConfig, env, mixer) -> GuidedSAC:
+    """SB3's SAC with the mixer in its collection; every hyperparameter from ``algo``."""
+    set_torch_threads(cfg)
+    a = cfg.algo
+    model = GuidedSAC(
+        "MlpPolicy", env, mixer=mixer, seed=cfg.seed, device="cpu", verbose=0,
+        learning_rate=a.learning_rate, buffer_size=a.buffer_size, batch_size=a.batch_size,
+        learning_starts=a.learning_starts, gamma=a.gamma, tau=a.tau, train_freq=a.train_freq,
+        gradient_steps=a.gradient_steps, ent_coef=a.ent_coef, target_entropy=_number_or_auto(a.target_entropy),
+        policy_kwargs={"net_arch": list(a.net_arch)},
+    )
+    attach_mlflow_logger(model)
+    return model
+
+
+def set_torch_threads(cfg: DictConfig) -> None:
+    torch.set_num_threads(cfg.algo.torch_threads)
+
+
+def _number_or_auto(value: str) -> str | float:
+    return value if str(value) == "auto" else float(value)
+
+
+def load_low_level(ref: str | Path) -> SAC:
+    """A SAC low-level controller from a path or an MLflow artifact URI (runs:/<id>/model.zip)."""
+    ref = str(ref)
+    if ref.startswith("runs:/"):
+        ref = import_mlflow().artifacts.download_artifacts(ref)
+    if not Path(ref).exists():
+        raise FileNotFoundError(f"gate.low_level: no model at {ref}")
+    return SAC.load(ref, device="cpu")
+
+
+def attach_mlflow_logger(model, step_offset: int = 0) -> None:
+    """SB3's logger (losses/*, train/*) goes to MLflow; a loaded model needs it set again. SB3 logs at
+    the model's own timestep: ``step_offset`` makes the gate's PPO log at the method's env steps."""
+    model.set_logger(Logger(folder=None, output_formats=[MLflowOutputFormat(step_offset)]))
+
+
+def git_commit(root: str) -> str:
+    try:
+        return subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True, check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"

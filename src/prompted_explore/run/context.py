@@ -1,0 +1,133 @@
+"""Opening a run: the output folder, the resume decision, the MLflow run and what every phase shares.
+
+``open_run`` decides once, before any phase, whether this run continues a checkpoint (``resume``:
+false | true | auto, checked against the identity the run recorded at its start, ``run_identity``), opens
+or continues its MLflow run, and builds the evaluation env and the guidance mixer. The phases then
+receive one ``RunContext`` instead of a long parameter list.
+"""
+
+from __future__ import annotations
+
+import os
+from collections.abc import Iterator
+from contextlib import contextmanager
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from omegaconf import DictConfig, OmegaConf
+
+from prompted_explore.agents.checkpoint import read_checkpoint, replay_metrics, write_checkpoint
+from prompted_explore.agents.low_level_snapshot import find_snapshot, sac_phase_key
+from prompted_explore.agents.run_state import RunState
+from prompted_explore.run.builders import build_env, build_mixer, git_commit
+from prompted_explore.run_identity import VOLATILE, check_resume, config_hash, resume_wanted, write_identity
+from prompted_explore.tracking.metric_buffer import BUFFER
+from prompted_explore.tracking.mlflow_store import flatten, import_mlflow, prepare_store
+from prompted_explore.tracking.sweep import PARENT_ENV
+
+
+@dataclass
+class RunContext:
+    """What the phases of one run share. ``resumed`` is the checkpoint this run continues (None for a
+    fresh run); ``reached`` maps success thresholds to the env step that first reached them, across phases."""
+
+    cfg: DictConfig
+    out: Path
+    run_id: str
+    commit: str
+    eval_env: object
+    mixer: object | None
+    proposer: object | None
+    resumed: RunState | None
+    reached: dict = field(default_factory=dict)
+    closing: list = field(default_factory=list)  # envs a phase opened, closed with the run
+
+    @property
+    def ckpt_dir(self) -> Path:
+        return self.out / "checkpoint"
+
+    @property
+    def total_steps(self) -> int:
+        return int(self.cfg.budget.total_steps)
+
+    @property
+    def gate_boundary(self) -> int:
+        """The env step at which the gate method's SAC phase ends."""
+        return int(self.total_steps * self.cfg.gate.low_level_fraction)
+
+    def snapshot_dir(self) -> Path | None:
+        """Where the SAC phase shared by the gate method and llm_sac_shaping of this seed is kept."""
+        root = self.cfg.paths.get("low_level_snapshots")
+        return Path(root) / sac_phase_key(self.cfg, self.gate_boundary, self.commit, VOLATILE) if root else None
+
+    def donor_snapshot(self) -> RunState | None:
+        """The boundary state of a FINISHED SAC run of the same SAC phase (see agents.low_level_snapshot)."""
+        snap_dir = self.snapshot_dir()
+        return find_snapshot(snap_dir, import_mlflow().tracking.MlflowClient()) if snap_dir else None
+
+    def write_boundary(self, state: RunState, metrics: list) -> None:
+        """The end of the gate method's SAC phase: checkpoint it (a kill from here on resumes in the
+        gate), then write its metrics to MLflow."""
+        if self.cfg.budget.checkpoint_every > 0:
+            write_checkpoint(self.ckpt_dir, state, None, metrics)
+        BUFFER.write(metrics)
+
+    def mixer_state(self) -> dict | None:
+        return self.mixer.state() if self.mixer is not None else None
+
+
+def _resume_decision(cfg: DictConfig, out: Path) -> RunState | None:
+    state = read_checkpoint(out / "checkpoint")
+    if not resume_wanted(cfg, out, state is not None):
+        state = None
+    elif state is None:
+        raise FileNotFoundError(f"resume=true but there is no checkpoint in {out / 'checkpoint'}")
+    if state is not None:
+        check_resume(out, cfg)  # the checkpoint continues only under the config that wrote it
+    else:
+        write_identity(out, cfg)
+    return state
+
+
+def _record_start(cfg: DictConfig, out: Path, tags: dict) -> None:
+    """A fresh run's params, tags, resolved config and command line."""
+    mlflow = import_mlflow()
+    resolved = OmegaConf.to_container(cfg, resolve=True)
+    mlflow.log_params(flatten(resolved))
+    mlflow.set_tags(tags)
+    (out / "config.yaml").write_text(OmegaConf.to_yaml(resolved))
+    mlflow.log_artifact(str(out / "config.yaml"))
+    overrides = out / ".hydra" / "overrides.yaml"  # the command line that made this run
+    if overrides.exists():
+        mlflow.log_artifact(str(overrides))
+
+
+@contextmanager
+def open_run(cfg: DictConfig) -> Iterator[RunContext]:
+    """Decide fresh or resumed, open the MLflow run (a sweep's job as a child of the sweep's run),
+    build what the phases share; close the envs and end the MLflow run at the end."""
+    out = Path(cfg.paths.output_dir)
+    out.mkdir(parents=True, exist_ok=True)
+    mlflow = import_mlflow()
+    exp_id = prepare_store(cfg.logger.tracking_uri, cfg.logger.experiment)
+    resumed = _resume_decision(cfg, out)
+    BUFFER.drop()
+    BUFFER.autocommit = cfg.budget.checkpoint_every <= 0
+    commit = git_commit(cfg.paths.root)
+    tags = {"method": cfg.method, "seed": str(cfg.seed), "git_commit": commit, "config_hash": config_hash(cfg)}
+    if os.environ.get(PARENT_ENV) and resumed is None:
+        tags["mlflow.parentRunId"] = os.environ[PARENT_ENV]  # a job of a sweep: child of its parent run
+    start = {"run_id": resumed.run_id} if resumed else {"experiment_id": exp_id, "run_name": cfg.run_name}
+    with mlflow.start_run(**start) as run:
+        if resumed is None:
+            _record_start(cfg, out, tags)
+        else:
+            replay_metrics(out / "checkpoint")
+        eval_env = build_env(cfg, training=False)
+        mixer, proposer = build_mixer(cfg, out)
+        ctx = RunContext(cfg, out, run.info.run_id, commit, eval_env, mixer, proposer, resumed)
+        try:
+            yield ctx
+        finally:
+            for env in (*ctx.closing, eval_env):
+                env.close()

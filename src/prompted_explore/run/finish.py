@@ -1,0 +1,77 @@
+"""The end of a run: the final evaluation (deterministic, LLM off, unshaped task reward, the seeded
+scenes plus the shipped scene files), its ``final/*`` metrics, and the run's artifacts in MLflow."""
+
+from __future__ import annotations
+
+import csv
+import json
+from pathlib import Path
+
+from omegaconf import OmegaConf
+
+from prompted_explore.envs.env import PushGraspEnv
+from prompted_explore.envs.rendering import record_episode
+from prompted_explore.envs.scene import load_scene_dir
+from prompted_explore.evaluation.evaluator import evaluate_policy, metrics_from_summary
+from prompted_explore.run.context import RunContext
+from prompted_explore.run.phases import PhaseResult
+from prompted_explore.tracking.metric_buffer import BUFFER
+from prompted_explore.tracking.mlflow_store import import_mlflow
+
+
+def final_metrics(ctx: RunContext, result: PhaseResult, summary: dict, episodes: int) -> dict:
+    """final/* only: eval/* and train/* at the last step come from the periodic callbacks."""
+    final = {f"final/{k.split('/', 1)[1]}": v for k, v in metrics_from_summary(summary).items()}
+    final["final/llm_actions"] = float(result.sources.get("llm", 0))
+    mixer = ctx.mixer
+    if mixer is not None and mixer.reasons:  # every answer of the run by reason (proposers.reason_kind)
+        final.update({f"final/proposals/{k}": float(v) for k, v in sorted(mixer.reasons.items())})
+        final["final/proposals_valid_rate"] = float(mixer.valid_rate())
+    final["final/episodes"] = float(episodes)
+    return final
+
+
+def log_artifacts(ctx: RunContext, result: PhaseResult, rows: list[dict]) -> None:
+    mlflow, out = import_mlflow(), ctx.out
+    with (out / "final_eval.csv").open("w", newline="") as f:
+        w = csv.DictWriter(f, fieldnames=sorted({k for r in rows for k in r}))
+        w.writeheader()
+        w.writerows(rows)
+    (out / "eval_history.json").write_text(json.dumps(result.history, indent=1))
+    if ctx.mixer is not None and ctx.mixer.reasons:
+        (out / "proposal_reasons.json").write_text(json.dumps(dict(sorted(ctx.mixer.reasons.items())), indent=1))
+    for name in ("proposal_reasons.json", "final_eval.csv", "eval_history.json", "model.zip"):
+        if (out / name).exists():
+            mlflow.log_artifact(str(out / name))
+    if ctx.proposer is not None:
+        ctx.proposer.close()
+        if (out / "proposals.jsonl").exists():
+            mlflow.log_artifact(str(out / "proposals.jsonl"))
+    if ctx.cfg.logger.gif:
+        mlflow.log_artifact(str(record_gif(ctx, result)))
+
+
+def record_gif(ctx: RunContext, result: PhaseResult) -> Path:
+    """One high-occlusion episode of the final policy, rendered in the policy's own action frame and
+    observation scaling."""
+    env = PushGraspEnv(render_mode="rgb_array", config={**OmegaConf.to_container(ctx.cfg.env, resolve=True),
+                                                        "scene_files": []})
+    path = ctx.out / "episode.gif"
+    record_episode(env, result.policy, path, seed=ctx.cfg.seed, options={"occlusion": "high"})
+    env.close()
+    return path
+
+
+def finish(ctx: RunContext, result: PhaseResult) -> dict:
+    """Evaluate the final policy, write final/* once (even if a kill came after it), log the artifacts."""
+    cfg = ctx.cfg
+    scenes = load_scene_dir(Path(cfg.paths.eval_scenes)) if cfg.budget.eval_scene_files else []
+    summary, rows = evaluate_policy(result.policy, ctx.eval_env, cfg.budget.final_eval_episodes, cfg.seed, scenes)
+    final = final_metrics(ctx, result, summary, len(rows))
+    BUFFER.write_missing([(k, v, ctx.total_steps) for k, v in final.items()])
+    log_artifacts(ctx, result, rows)
+    mlflow = import_mlflow()
+    if hasattr(mlflow, "flush_async_logging"):
+        mlflow.flush_async_logging()
+    return {"run_id": ctx.run_id, "success_rate": summary["all"]["success_rate"],
+            "avg_steps": summary["all"]["avg_steps"], "action_sources": result.sources}
