@@ -5,7 +5,7 @@
 Three settings, side by side in one process: SAC with guidance off; SAC with the heuristic proposer
 inside the guidance window; SAC with the embedded LLM inside the window (eps = 1 -> 0 over the
 measured steps). Each measurement starts after learning_starts (updates are running) and is the
-median over repeats. One torch thread; no MLflow (its cost is measured separately in the README).
+median over repeats. One torch thread; no MLflow (logging is batched at checkpoints, tracking.metric_buffer; its cost is not part of this figure).
 ``off-world-v0`` is ``off`` in the first calibration's setting (world-frame actions, metres,
 automatic entropy temperature, Eq. (1) v0), to show what the calibrated defaults cost per step.
 ``off-sb3-update`` is ``off`` with stable-baselines3's stock ``SAC.train`` and default Adam, for the

@@ -20,4 +20,4 @@ embedded:
   n_ctx: 2048
   prompt_lookup: true
   pruned_vocab: true       # greedy answers from a copy whose vocabulary keeps only our prompts' tokens (guidance/embedded/pruned_vocab.py)
-  key_constraint: true     # after "u", only that primitive's keys (guidance/lookup_decoding.KeyConstraint); numbers untouched
+  key_constraint: true     # after "u", only that primitive's keys (guidance/embedded/lookup_decoding.KeyConstraint); numbers untouched
