@@ -51,3 +51,24 @@ def test_an_existing_experiment_without_the_kind_tag_gets_it(tmp_path):
     assert "mlflow.experimentKind" not in client.get_experiment(exp_id).tags
     assert prepare_store(uri, "prompted-explore") == exp_id
     assert client.get_experiment(exp_id).tags["mlflow.experimentKind"] == "custom_model_development"
+
+
+def test_the_default_store_is_named_once_and_the_analysis_reads_it(tmp_path):
+    """logger.tracking_uri of conf/logger/mlflow.yaml is the one spelling: the analysis commands'
+    default and `make mlflow-ui` read it instead of repeating it."""
+    from pathlib import Path
+
+    from hydra import compose, initialize_config_dir
+    from hydra.core.global_hydra import GlobalHydra
+
+    from prompted_explore.config_schema import register
+    from prompted_explore.tracking.mlflow_store import PROJECT_ROOT, configured_tracking_uri
+
+    register()
+    GlobalHydra.instance().clear()
+    with initialize_config_dir(config_dir=str(PROJECT_ROOT / "conf"), version_base="1.3"):
+        cfg = compose("train", overrides=[f"paths.root={tmp_path}"])
+    GlobalHydra.instance().clear()
+    assert configured_tracking_uri(tmp_path) == cfg.logger.tracking_uri == f"sqlite:///{tmp_path}/outputs/mlflow.db"
+    assert configured_tracking_uri() == f"sqlite:///{PROJECT_ROOT}/outputs/mlflow.db"
+    assert Path(PROJECT_ROOT / "conf" / "logger" / "mlflow.yaml").exists()

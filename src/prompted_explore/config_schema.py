@@ -1,6 +1,8 @@
 """Structured config schemas registered in Hydra's ConfigStore: a typo fails at compose time.
 
-``env`` and ``proposer`` stay open mappings here; their own builders reject unknown keys.
+Types only: every value lives once, in the group's YAML under conf/ (a field here is MISSING unless
+its absence means something, like ``algo.ppo`` or the optional paths). ``env`` and ``proposer`` stay
+open mappings; their own builders check them (``PushGraspEnv``'s config, ``guidance.proposer_conf``).
 """
 
 from __future__ import annotations
@@ -35,36 +37,36 @@ class ShapingConf:
 @dataclass
 class GuidanceConf:
     name: str = MISSING
-    t_guide: int = 0  # env steps; 0 disables guidance
-    eps0: float = 1.0
-    schedule: str = "linear"  # linear | exponential | step | constant
+    t_guide: int = MISSING  # env steps; 0 disables guidance
+    eps0: float = MISSING
+    schedule: str = MISSING  # linear | exponential | step | constant
 
 
 @dataclass
 class PPOConf:
-    n_steps: int = 256
-    batch_size: int = 64
-    n_epochs: int = 10
-    learning_rate: float = 3e-4
-    ent_coef: float = 0.01
-    net_arch: list = field(default_factory=lambda: [64, 64])
+    n_steps: int = MISSING
+    batch_size: int = MISSING
+    n_epochs: int = MISSING
+    learning_rate: float = MISSING
+    ent_coef: float = MISSING
+    net_arch: list = MISSING
 
 
 @dataclass
 class AlgoConf:
     name: str = MISSING
-    learning_rate: float = 3e-4
-    buffer_size: int = 100_000
-    batch_size: int = 256
-    learning_starts: int = 500
-    gamma: float = 0.95
-    tau: float = 0.005
-    train_freq: int = 1
-    gradient_steps: int = 1
-    net_arch: list = field(default_factory=lambda: [256, 256])
-    ent_coef: str = "auto"  # "auto", "auto_<init>" or a fixed temperature such as "0.01"
-    target_entropy: str = "auto"  # with an automatic ent_coef: "auto" (-dim A) or a number
-    torch_threads: int = 1
+    learning_rate: float = MISSING
+    buffer_size: int = MISSING
+    batch_size: int = MISSING
+    learning_starts: int = MISSING
+    gamma: float = MISSING
+    tau: float = MISSING
+    train_freq: int = MISSING
+    gradient_steps: int = MISSING
+    net_arch: list = MISSING
+    ent_coef: str = MISSING  # "auto", "auto_<init>" or a fixed temperature such as "0.01"
+    target_entropy: str = MISSING  # with an automatic ent_coef: "auto" (-dim A) or a number
+    torch_threads: int = MISSING
     ppo: Optional[PPOConf] = None  # algo=ppo_gate only: the gate's PPO hyperparameters
 
 
@@ -72,22 +74,22 @@ class AlgoConf:
 class BudgetConf:
     name: str = MISSING
     total_steps: int = MISSING
-    t_guide: int = 5000  # the guidance window that guidance=window uses at this budget
+    t_guide: int = MISSING  # the guidance window that guidance=window uses at this budget
     eval_every: int = MISSING
     eval_episodes: int = MISSING
     final_eval_episodes: int = MISSING
-    eval_scene_files: bool = True
-    checkpoint_every: int = 0  # env steps; 0 disables checkpoints (metrics are then committed at once)
-    thresholds: list = field(default_factory=lambda: [0.5, 0.7, 0.9])
+    eval_scene_files: bool = MISSING
+    checkpoint_every: int = MISSING  # env steps; 0 disables checkpoints (metrics are then committed at once)
+    thresholds: list = MISSING
 
 
 @dataclass
 class LoggerConf:
     tracking_uri: str = MISSING
-    experiment: str = "prompted-explore"
-    log_every: int = 100
-    progress_bar: bool = True
-    gif: bool = True
+    experiment: str = MISSING
+    log_every: int = MISSING
+    progress_bar: bool = MISSING
+    gif: bool = MISSING
 
 
 @dataclass
@@ -102,15 +104,15 @@ class PathsConf:
 @dataclass
 class GateConf:
     name: str = MISSING  # none | ppo
-    enabled: bool = False
-    k_prog: float = 0.5
-    k_grasp: float = 0.02
-    target_grasp_rate: float = 0.5
-    dual_lr: float = 0.05
-    lambda_init: float = 0.0
-    clearance: float = 0.04
-    low_level: Optional[str] = None  # path to a SAC .zip or runs:/<run_id>/model.zip; None: train it first
-    low_level_fraction: float = 0.7  # share of the budget for the low-level SAC when it is trained here
+    enabled: bool = MISSING
+    k_prog: float = MISSING
+    k_grasp: float = MISSING
+    target_grasp_rate: float = MISSING
+    dual_lr: float = MISSING
+    lambda_init: float = MISSING
+    clearance: float = MISSING
+    low_level: Optional[str] = MISSING  # path to a SAC .zip or runs:/<run_id>/model.zip; None: train it first
+    low_level_fraction: float = MISSING  # share of the budget for the low-level SAC when it is trained here
 
 
 @dataclass

@@ -36,6 +36,7 @@ from prompted_explore.analysis.curves import (
     window_summary,
 )
 from prompted_explore.analysis.table import TABLE_I, load_runs, table_one, to_markdown, write_table
+from prompted_explore.tracking.mlflow_store import configured_tracking_uri
 
 ROOT = Path(__file__).resolve().parents[3]
 PARTS = ("table", "ablation", "window")
@@ -177,7 +178,8 @@ def main(argv=None) -> int:
     ap.add_argument("--parts", nargs="+", choices=PARTS, default=list(PARTS))
     ap.add_argument("--seeds", type=int, nargs="+", default=None,
                     help="run only these of the profile's seeds (a long reproduction can be continued later)")
-    ap.add_argument("--tracking-uri", default=f"sqlite:///{ROOT}/outputs/mlflow.db")
+    ap.add_argument("--tracking-uri", default=configured_tracking_uri(),
+                    help="MLflow store (default: logger.tracking_uri of conf/logger/mlflow.yaml)")
     ap.add_argument("--experiment", default="prompted-explore")
     ap.add_argument("--out", type=Path, default=None)
     ap.add_argument("--n-jobs", type=int, default=2)

@@ -17,6 +17,8 @@ import numpy as np
 import pandas as pd
 import yaml
 
+from prompted_explore.tracking.mlflow_store import configured_tracking_uri
+
 # Table I rows: our method name -> the paper's label
 TABLE_I = {
     "llm_sac_shaping": "LLM+SAC + reward shaping",
@@ -151,7 +153,8 @@ def write_table(t: pd.DataFrame, out: Path) -> dict[str, Path]:
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--tracking-uri", default="sqlite:///outputs/mlflow.db")
+    ap.add_argument("--tracking-uri", default=configured_tracking_uri(),
+                    help="MLflow store (default: logger.tracking_uri of conf/logger/mlflow.yaml)")
     ap.add_argument("--experiment", default="prompted-explore")
     ap.add_argument("--out", type=Path, default=Path("outputs/results"))
     args = ap.parse_args(argv)

@@ -53,6 +53,18 @@ def prepare_store(tracking_uri: str, experiment: str) -> str:
     return exp.experiment_id
 
 
+PROJECT_ROOT = Path(__file__).resolve().parents[3]
+
+
+def configured_tracking_uri(root: Path = PROJECT_ROOT) -> str:
+    """The default store, as ``logger.tracking_uri`` of conf/logger/mlflow.yaml names it (the one place
+    it is spelled) with ``paths.root`` = ``root``: what the analysis commands and make targets read."""
+    from omegaconf import OmegaConf
+
+    cfg = OmegaConf.create({"paths": {"root": str(root)}, "logger": OmegaConf.load(PROJECT_ROOT / "conf" / "logger" / "mlflow.yaml")})
+    return str(cfg.logger.tracking_uri)
+
+
 def flatten(cfg: Mapping, prefix: str = "") -> dict[str, str]:
     """Nested config -> {'a.b.c': value}, secrets masked (any key naming a key/token/secret).
 
@@ -67,3 +79,7 @@ def flatten(cfg: Mapping, prefix: str = "") -> dict[str, str]:
         else:
             out[key] = str(v)[:500]
     return out
+
+
+if __name__ == "__main__":  # `python -m prompted_explore.tracking.mlflow_store`: print the default store's URI
+    print(configured_tracking_uri())
