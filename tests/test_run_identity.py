@@ -118,3 +118,18 @@ def test_an_unguided_run_is_not_identified_by_the_proposer_it_never_calls():
     assert config_hash(_compose(["experiment=sac_shaping", "proposer.max_tokens=32"])) == base
     guided = config_hash(_compose(["experiment=llm_sac_shaping"]))
     assert config_hash(_compose(["experiment=llm_sac_shaping", "proposer.max_tokens=32"])) != guided
+
+
+def test_a_broken_identity_file_gives_a_clear_error_and_auto_sets_it_aside(tmp_path):
+    """A half-written or hand-edited identity.json: resume=true refuses it naming the file; resume=auto
+    never continues its checkpoint but keeps it aside."""
+    cfg = _compose(["experiment=sac_shaping", "budget=paper", "resume=auto"])
+    write_identity(tmp_path, cfg)
+    assert not list(tmp_path.glob("*.tmp"))  # written through a temporary file, then renamed
+    for text in ('{"config_hash": "ab', "[]", '{"identity": {}}'):
+        (tmp_path / IDENTITY_FILE).write_text(text)
+        with pytest.raises(ValueError, match="identity.json is not a run identity"):
+            check_resume(tmp_path, cfg)
+    (tmp_path / "checkpoint").mkdir()
+    assert resume_wanted(cfg, tmp_path, has_checkpoint=True) is False
+    assert (tmp_path / "stale-unreadable" / "checkpoint").is_dir() and not (tmp_path / "checkpoint").exists()

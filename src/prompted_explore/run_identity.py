@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import hashlib
 import json
+import os
 import shutil
 from pathlib import Path
 
@@ -101,10 +102,26 @@ def identity_diff(old: dict, new: dict) -> list[str]:
 
 
 def write_identity(out: Path, cfg: DictConfig) -> None:
-    """Record the identity of a run at its start, beside its checkpoint."""
+    """Record the identity of a run at its start, beside its checkpoint (atomically: a kill mid-write
+    leaves the previous file or none, never half of one)."""
     data = identity(cfg)
-    (Path(out) / IDENTITY_FILE).write_text(json.dumps({"config_hash": hash_identity(data), "identity": data},
-                                                      sort_keys=True, default=str, indent=1))
+    path = Path(out) / IDENTITY_FILE
+    tmp = path.with_name(path.name + ".tmp")
+    tmp.write_text(json.dumps({"config_hash": hash_identity(data), "identity": data}, sort_keys=True, default=str,
+                              indent=1))
+    os.replace(tmp, path)
+
+
+def read_identity(path: Path) -> dict:
+    """The recorded identity; ValueError naming the file if it is not one."""
+    try:
+        recorded = json.loads(Path(path).read_text())
+        if not isinstance(recorded, dict) or not {"config_hash", "identity"} <= recorded.keys():
+            raise ValueError("missing config_hash / identity")
+    except ValueError as err:
+        raise ValueError(f"{path} is not a run identity ({err}): the checkpoint beside it cannot be checked; "
+                         "start the run afresh (resume=false or resume=auto, which sets it aside)") from err
+    return recorded
 
 
 def check_resume(out: Path, cfg: DictConfig) -> None:
@@ -113,7 +130,7 @@ def check_resume(out: Path, cfg: DictConfig) -> None:
     if not path.exists():
         raise FileNotFoundError(f"resume=true: {path} is missing, so the checkpoint's config cannot be checked "
                                 "(a run started before identities were recorded); start it afresh")
-    recorded = json.loads(path.read_text())
+    recorded = read_identity(path)
     # a JSON round trip so that tuples, numbers and strings compare as the file holds them
     now = json.loads(json.dumps(identity(cfg), sort_keys=True, default=str))
     if hash_identity(now) == recorded["config_hash"]:
@@ -138,7 +155,10 @@ def resume_wanted(cfg: DictConfig, out: Path, has_checkpoint: bool) -> bool:
     path = Path(out) / IDENTITY_FILE
     if not has_checkpoint:
         return False
-    recorded = json.loads(path.read_text())["config_hash"] if path.exists() else "unknown"
+    try:
+        recorded = read_identity(path)["config_hash"] if path.exists() else "unknown"
+    except ValueError:
+        recorded = "unreadable"  # e.g. written by hand: never continued, set aside
     if recorded == config_hash(cfg):
         return True
     stale = Path(out) / f"stale-{recorded}"
