@@ -40,7 +40,7 @@ table: $(STAMP) ## Table I (mean, 95 % CI, seeds, paper figures) from the MLflow
 	$(PY) -m prompted_explore.analysis.table --out outputs/results
 
 mlflow-ui: $(STAMP) ## serve the project's MLflow store on 127.0.0.1:5000 only
-	$(VENV)/bin/mlflow ui --backend-store-uri "$$($(PY) -m prompted_explore.tracking.mlflow_store)" --host 127.0.0.1 --port 5000
+	MLFLOW_SERVER_ENABLE_JOB_EXECUTION=false $(VENV)/bin/mlflow ui --backend-store-uri "$$($(PY) -m prompted_explore.tracking.mlflow_store)" --host 127.0.0.1 --port 5000
 
 demo: $(STAMP) ## render one heuristic episode (high occlusion) to outputs/demo/episode.gif
 	$(PY) -m prompted_explore.demo --occlusion high --seed 0
