@@ -1,0 +1,70 @@
+"""The house rules the README states, checked on the source: lower layers never import higher ones,
+and no function is longer than 80 lines."""
+
+from __future__ import annotations
+
+import ast
+from pathlib import Path
+
+SRC = Path(__file__).resolve().parents[1] / "src" / "prompted_explore"
+# rank of each part of the package: a module may import only parts of the same or a lower rank
+RANK = {
+    "cpu_share": 0, "config_schema": 0, "run_identity": 0,
+    "envs": 1,
+    "guidance": 2, "shaping": 2,
+    "agents": 3, "evaluation": 3, "tracking": 3,
+    "run": 4,
+    "train": 5, "demo": 5,
+    "analysis": 6,
+}
+
+
+def _part(module: str) -> str:
+    """The package part of a module path relative to prompted_explore ("run.phases" -> "run")."""
+    return module.split(".")[0]
+
+
+def _imports(path: Path) -> set[str]:
+    """prompted_explore.* modules imported anywhere in the file (function-level imports included)."""
+    found = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.ImportFrom) and node.module and node.module.startswith("prompted_explore."):
+            found.add(node.module)
+        elif isinstance(node, ast.Import):
+            found |= {a.name for a in node.names if a.name.startswith("prompted_explore.")}
+    return found
+
+
+def violations(src: Path) -> list[str]:
+    wrong = []
+    for path in src.rglob("*.py"):
+        rel = path.relative_to(src)
+        own = rel.parts[0] if len(rel.parts) > 1 else rel.stem
+        if own == "__init__":
+            continue
+        assert own in RANK, f"{rel}: a new part of the package needs a rank in this test ({own})"
+        for module in _imports(path):
+            other = _part(module.removeprefix("prompted_explore."))
+            assert other in RANK, f"{rel} imports {module}, a part without a rank"
+            if RANK[other] > RANK[own]:
+                wrong.append(f"{rel} imports {module}")
+    return wrong
+
+
+def test_lower_layers_never_import_higher_ones():
+    assert not violations(SRC), violations(SRC)
+
+
+def test_no_function_is_longer_than_80_lines():
+    long = [f"{p.relative_to(SRC)}:{n.lineno} {n.name} ({n.end_lineno - n.lineno + 1} lines)"
+            for p in SRC.rglob("*.py") for n in ast.walk(ast.parse(p.read_text()))
+            if isinstance(n, ast.FunctionDef | ast.AsyncFunctionDef) and n.end_lineno - n.lineno + 1 > 80]
+    assert not long, long
+
+
+def test_the_checker_sees_a_violation(tmp_path):
+    """The layering check can fail: a lower layer importing a higher one, even inside a function, is caught."""
+    (tmp_path / "agents").mkdir()
+    (tmp_path / "agents" / "bad.py").write_text("def f():\n    from prompted_explore.run.phases import plan\n")
+    (tmp_path / "agents" / "good.py").write_text("from prompted_explore.envs.env import PushGraspEnv\n")
+    assert violations(tmp_path) == ["agents/bad.py imports prompted_explore.run.phases"]
