@@ -1,8 +1,11 @@
 """Hydra callback for multiruns: one parent MLflow run per sweep, every job a child of it.
 
 The store and the experiment are created here, in the launching process, before any worker starts
-(SQLite breaks on concurrent first use); the parent run id reaches the jobs through the environment
-(joblib/loky workers, submitit and Ray jobs inherit it).
+(SQLite breaks on concurrent first use). The parent run id reaches each job twice over: through the
+environment of the launching process, which joblib/loky workers and submitit's processes inherit, and
+through this callback itself, which Hydra pickles into every job with its context and calls there
+(``on_job_start``). The second is the one that counts on Ray: a worker of an existing cluster is a
+child of that cluster's raylet, not of the launching process, and never sees its environment.
 """
 
 from __future__ import annotations
@@ -52,6 +55,12 @@ class MLflowSweepCallback(Callback):
         n_jobs = OmegaConf.select(config, "hydra.launcher.n_jobs")
         if isinstance(n_jobs, int) and n_jobs > 1:  # local parallel jobs share the CPUs (embedded LLM threads)
             os.environ[CONCURRENT_JOBS_ENV] = str(n_jobs)
+
+    def on_job_start(self, config: DictConfig, **kwargs: Any) -> None:
+        """In the job's process, wherever it runs: the parent id this callback got at the sweep's start
+        (also replacing a stale one left in a reused worker by an earlier sweep)."""
+        if self.parent_id is not None:
+            os.environ[PARENT_ENV] = self.parent_id
 
     def on_multirun_end(self, config: DictConfig, **kwargs: Any) -> None:
         if self.parent_id is None:
