@@ -247,21 +247,12 @@ def test_gate_needs_its_algo():
 
 def _sweep(tmp_path, overrides, uri_override=None):
     """A real Hydra multirun on the joblib launcher (2 jobs), into a temporary store; returns its runs."""
-    import subprocess
-    import sys
-
-    import mlflow
+    from sweeps import run_sweep, store_runs, tiny_budget
 
     uri = f"sqlite:///{tmp_path}/mlflow.db"
-    args = [sys.executable, "-m", "prompted_explore.train", "-m", *overrides,
-            "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", f"hydra.sweep.dir={tmp_path}/sweep",
-            "budget=quick", "budget.total_steps=120", "budget.eval_every=0", "budget.final_eval_episodes=2",
-            "budget.checkpoint_every=0", "algo.learning_starts=50", "algo.batch_size=16", "logger.progress_bar=false",
-            "logger.gif=false", uri_override or f"logger.tracking_uri={uri}"]
-    done = subprocess.run(args, cwd=tmp_path, capture_output=True, text=True, timeout=600)
-    assert done.returncode == 0, done.stderr[-3000:]
-    client = mlflow.tracking.MlflowClient(tracking_uri=uri)
-    return client.search_runs([client.get_experiment_by_name("prompted-explore").experiment_id])
+    run_sweep(tmp_path, [*overrides, "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", *tiny_budget(),
+                         uri_override or f"logger.tracking_uri={uri}"], timeout=600)
+    return store_runs(uri)
 
 
 def test_joblib_multirun_lands_children_under_one_parent(tmp_path):
