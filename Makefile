@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 
 .DEFAULT_GOAL := help
 ARGS ?=
-.PHONY: help install train sweep reproduce-table table mlflow-ui demo test test-all lint bench eval-scenes scenes clean
+.PHONY: help install train sweep sweep-ray sweep-slurm reproduce-table table mlflow-ui demo test test-all lint bench eval-scenes scenes clean
 
 help: ## show this help
 	@grep -hE '^[a-zA-Z_-]+:.*?## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*?## "}; {printf "  \033[36m%-12s\033[0m %s\n", $$1, $$2}'
@@ -31,6 +31,23 @@ train: $(STAMP) ## main job: LLM+SAC+push-first shaping, embedded LLM, quick bud
 
 sweep: $(STAMP) ## Table I methods x 5 seeds, 2 local jobs (ARGS="budget=paper" ...), one parent MLflow run
 	$(PY) -m prompted_explore.train -m sweep=method_seeds hydra/launcher=joblib hydra.launcher.n_jobs=2 $(ARGS)
+
+# Cluster sweeps (docs/cluster.md): the jobs run on other machines, so they log to an MLflow tracking
+# server (TRACKING_URI=http://<host>:<port>), never to the SQLite file of this checkout.
+SWEEP ?= method_seeds
+TRACKING_URI ?=
+define need_server
+	@case "$(TRACKING_URI)" in http://*|https://*) ;; *) echo "set TRACKING_URI=http://<mlflow-server>:<port>: the jobs of a cluster sweep log to a tracking server (docs/cluster.md)"; exit 2;; esac
+endef
+
+sweep-ray: $(STAMP) ## sweep on an existing Ray cluster: RAY_ADDRESS=<head>:6379 TRACKING_URI=http://<mlflow>:5000 (SWEEP=method_seeds, ARGS=...)
+	@test -n "$$RAY_ADDRESS" || { echo "set RAY_ADDRESS=<head-ip>:<port> (what \`ray start --head\` printed; docs/cluster.md)"; exit 2; }
+	$(need_server)
+	$(PY) -m prompted_explore.train -m sweep=$(SWEEP) hydra/launcher=ray logger.tracking_uri=$(TRACKING_URI) $(ARGS)
+
+sweep-slurm: $(STAMP) ## sweep as SLURM jobs, from the login node: TRACKING_URI=http://<mlflow>:5000 ARGS="hydra.launcher.partition=..." (SWEEP=...)
+	$(need_server)
+	$(PY) -m prompted_explore.train -m sweep=$(SWEEP) hydra/launcher=slurm logger.tracking_uri=$(TRACKING_URI) $(ARGS)
 
 PROFILE ?= paper
 reproduce-table: $(STAMP) ## run the missing runs (PROFILE=paper|quick), then Table I, figures, ablation into experiments/results/$(PROFILE)
