@@ -315,3 +315,11 @@ def test_a_proposer_config_reads_the_same_through_hydra_and_the_loader(name):
     assert load_proposer_config(name) == OmegaConf.to_container(_compose([f"proposer={name}"]).proposer, resolve=True)
     if name.startswith("embedded_"):
         assert "defaults" in (CONF / "proposer" / f"{name}.yaml").read_text()
+
+
+def test_every_job_of_the_window_sweep_has_its_own_folder():
+    """sweep=t_guide_seeds varies the window at a fixed seed: the jobs' folders (hydra.sweep.subdir is the
+    run name) must differ, or jobs of one seed would write one checkpoint."""
+    names = {_compose(["experiment=llm_sac_shaping", "sweep=t_guide_seeds", f"guidance.t_guide={t}", f"seed={s}"]).run_name
+             for t in (0, 1000, 2500, 5000, 10000) for s in (0, 1)}
+    assert len(names) == 10 and "sac_shaping__tguide0__seed0" in names and "llm_sac_shaping__tguide1000__seed1" in names

@@ -6,3 +6,6 @@ hydra:
     params:
       guidance.t_guide: 0,1000,2500,5000,10000
       seed: 0,1,2,3,4
+# each job's folder (hydra.sweep.subdir = run_name) and MLflow run name carry the window too: jobs of one
+# seed must not share outputs/multirun/.../<run_name>/ (checkpoints, proposal records)
+run_name: ${method}__tguide${guidance.t_guide}__seed${seed}
