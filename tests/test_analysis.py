@@ -218,3 +218,16 @@ def test_the_gate_is_launched_after_the_run_whose_llm_answers_it_reuses(monkeypa
     reproduce.launch(missing, reproduce.PROFILES["paper"], [], "sqlite:///x.db", 2)
     assert len(commands) == 1
     assert "experiment=llm_sac_shaping,sac_shaping,llm_sac_ppo_gate" in commands[0] and "seed=1,2" in commands[0]
+
+
+def test_unguided_runs_stay_at_the_default_window_whatever_their_guidance_name_reads():
+    """conf/guidance/off.yaml's `name: off` is YAML for False: real sac_shaping runs carry the param
+    "False"; they are unguided (t_guide 0) and belong in Table I."""
+    import pandas as pd
+
+    from prompted_explore.analysis.table import at_default_window
+
+    runs = pd.DataFrame({"tags.method": ["sac_shaping", "sac_shaping", "llm_sac_shaping", "llm_sac_shaping"],
+                         "params.guidance.name": ["False", "off", "window", "window"],
+                         "params.guidance.t_guide": ["0", "0", "500", "1000"], "params.budget.t_guide": ["500"] * 4})
+    assert list(at_default_window(runs).index) == [0, 1, 2]  # the other window (1000) is the only one dropped

@@ -51,3 +51,12 @@ def test_an_existing_experiment_without_the_kind_tag_gets_it(tmp_path):
     assert "mlflow.experimentKind" not in client.get_experiment(exp_id).tags
     assert prepare_store(uri, "prompted-explore") == exp_id
     assert client.get_experiment(exp_id).tags["mlflow.experimentKind"] == "custom_model_development"
+
+
+def test_a_password_inside_a_tracking_uri_never_reaches_params_or_messages():
+    from prompted_explore.tracking.mlflow_store import masked_uri
+
+    flat = flatten({"logger": {"tracking_uri": "https://alice:pw-555@mlflow.example:5000", "experiment": "x"}})
+    assert flat["logger.tracking_uri"] == "https://***@mlflow.example:5000" and "pw-555" not in str(flat)
+    assert masked_uri("logger.tracking_uri=http://u:p@h:1 --out o") == "logger.tracking_uri=http://***@h:1 --out o"
+    assert masked_uri("sqlite:////tmp/a@b/mlflow.db") == "sqlite:////tmp/a@b/mlflow.db"  # no user part: unchanged

@@ -36,6 +36,7 @@ from prompted_explore.analysis.curves import (
     window_summary,
 )
 from prompted_explore.analysis.table import TABLE_I, load_runs, table_one, to_markdown, write_table
+from prompted_explore.tracking.mlflow_store import masked_uri
 
 ROOT = Path(__file__).resolve().parents[3]
 PARTS = ("table", "ablation", "window")
@@ -117,7 +118,7 @@ def launch(missing: list[Job], profile: dict, extra: list[str], tracking_uri: st
                f"seed={','.join(map(str, seeds))}", f"budget={profile['budget']}", *over, "hydra/launcher=joblib",
                f"hydra.launcher.n_jobs={n_jobs}", f"logger.tracking_uri={tracking_uri}", "logger.progress_bar=false",
                f"hydra.sweep.dir={sweep_dir}", "resume=auto", *extra]
-        print("launching:", " ".join(cmd[2:]), flush=True)
+        print("launching:", masked_uri(" ".join(cmd[2:])), flush=True)
         subprocess.run(cmd, cwd=ROOT, check=True)
 
 
@@ -177,7 +178,8 @@ def main(argv=None) -> int:
     ap.add_argument("--parts", nargs="+", choices=PARTS, default=list(PARTS))
     ap.add_argument("--seeds", type=int, nargs="+", default=None,
                     help="run only these of the profile's seeds (a long reproduction can be continued later)")
-    ap.add_argument("--tracking-uri", default=f"sqlite:///{ROOT}/outputs/mlflow.db")
+    ap.add_argument("--tracking-uri", default=f"sqlite:///{ROOT}/outputs/mlflow.db",
+                    help="a SQLite store or a tracking server, http://host:port (the runs log to it over HTTP)")
     ap.add_argument("--experiment", default="prompted-explore")
     ap.add_argument("--out", type=Path, default=None)
     ap.add_argument("--n-jobs", type=int, default=2)
@@ -207,7 +209,7 @@ def main(argv=None) -> int:
     build_outputs(args.tracking_uri, args.experiment, jobs, planned, out, f"{args.profile} profile")
     commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
     (out / "meta.json").write_text(json.dumps({
-        "command": "python -m prompted_explore.analysis.reproduce " + " ".join(argv if argv is not None else sys.argv[1:]),
+        "command": "python -m prompted_explore.analysis.reproduce " + masked_uri(" ".join(argv if argv is not None else sys.argv[1:])),
         "commit": commit, "profile": args.profile, "parts": args.parts, "seeds": profile["seeds"],
         "planned_runs": len(planned), "launched": [] if args.build_only else [list(m) for m in missing],
         "missing": [list(m) for m in missing] if args.build_only else [],

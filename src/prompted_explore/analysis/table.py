@@ -4,6 +4,7 @@ beside ours, and a per-occlusion-level breakdown; one row per method **and budge
 never averaged with a paper run). Written as Markdown, CSV and LaTeX.
 
     python -m prompted_explore.analysis.table --tracking-uri sqlite:///outputs/mlflow.db --out experiments/results
+    python -m prompted_explore.analysis.table --tracking-uri http://127.0.0.1:5000 --out outputs/results  # a server
 """
 
 from __future__ import annotations
@@ -46,9 +47,13 @@ def mean_ci(values, confidence: float = 0.95) -> tuple[float, float, int]:
 
 
 def load_runs(tracking_uri: str, experiment: str = "prompted-explore") -> pd.DataFrame:
-    """Finished training runs (sweep parents excluded), one row per run."""
+    """Finished training runs (sweep parents excluded), one row per run. ``tracking_uri`` is a SQLite
+    file or a tracking server (``http://host:port``), checked to answer before MLflow's long retries."""
     import mlflow
 
+    from prompted_explore.tracking.mlflow_store import check_reachable
+
+    check_reachable(tracking_uri)
     mlflow.set_tracking_uri(tracking_uri)
     df = mlflow.search_runs(experiment_names=[experiment], filter_string="attributes.status = 'FINISHED'")
     if df.empty:
@@ -59,11 +64,16 @@ def load_runs(tracking_uri: str, experiment: str = "prompted-explore") -> pd.Dat
 
 
 def at_default_window(runs: pd.DataFrame) -> pd.DataFrame:
-    """Runs at their budget's guidance window (or unguided): drops the T_guide sweep's other windows."""
+    """Runs at their budget's guidance window (or unguided): drops the T_guide sweep's other windows.
+
+    Unguided is ``guidance=off`` or a zero window, as in run_identity. conf/guidance/off.yaml's
+    ``name: off`` is YAML for False, so real runs carry the param "False", not "off"."""
     cols = ("params.guidance.name", "params.guidance.t_guide", "params.budget.t_guide")
     if runs.empty or not all(c in runs for c in cols):
         return runs
-    keep = (runs[cols[0]] == "off") | (runs[cols[1]].astype(str) == runs[cols[2]].astype(str))
+    t_guide = pd.to_numeric(runs[cols[1]], errors="coerce")
+    unguided = runs[cols[0]].astype(str).isin(["off", "False"]) | (t_guide <= 0)
+    keep = unguided | (runs[cols[1]].astype(str) == runs[cols[2]].astype(str))
     return runs[keep]
 
 

@@ -22,7 +22,16 @@ from prompted_explore.agents.run_state import RunState
 from prompted_explore.run.builders import build_env, build_mixer, git_commit
 from prompted_explore.run_identity import VOLATILE, check_resume, config_hash, resume_wanted, write_identity
 from prompted_explore.tracking.metric_buffer import BUFFER
-from prompted_explore.tracking.mlflow_store import flatten, import_mlflow, prepare_store
+from prompted_explore.tracking.mlflow_store import (
+    TrackingServerLost,
+    flatten,
+    import_mlflow,
+    is_server,
+    masked_uri,
+    prepare_store,
+    server_answers,
+    short_http,
+)
 from prompted_explore.tracking.sweep import PARENT_ENV
 
 
@@ -102,14 +111,55 @@ def _record_start(cfg: DictConfig, out: Path, tags: dict) -> None:
         mlflow.log_artifact(str(overrides))
 
 
+def _lost_message(cfg: DictConfig, out: Path, run_id: str, err: BaseException) -> str:
+    """What a user needs when the server dropped: where the unsent metrics are, and the command."""
+    state = read_checkpoint(out / "checkpoint") if cfg.budget.checkpoint_every > 0 else None
+    why = masked_uri(str(err)).splitlines()[0] if str(err) else ""
+    why = why if len(why) <= 240 else why[:240] + " ..."
+    head = (f"MLflow tracking server {masked_uri(cfg.logger.tracking_uri)} stopped answering during run "
+            f"{cfg.run_name} (MLflow run {run_id}; {type(err).__name__}: {why}). ")
+    if state is None:
+        why_none = "writes no checkpoints (budget.checkpoint_every=0)" if cfg.budget.checkpoint_every <= 0 else \
+            "had written no checkpoint yet"
+        return head + f"This run {why_none}: run it again once the server answers."
+    return head + (f"Every metric the server did not get is in the checkpoint {out / 'checkpoint'} (env step "
+                   f"{state.num_timesteps}, a write-ahead log): once the server answers again, run the same command "
+                   "with resume=true; it continues this MLflow run and writes them, none lost and none twice.")
+
+
+@contextmanager
+def _mlflow_run(cfg: DictConfig, out: Path, start: dict) -> Iterator:
+    """``mlflow.start_run`` whose failure path does not wait on a server that is gone: MLflow would
+    retry ending the run for minutes; here one short try, then ``TrackingServerLost`` with the way on."""
+    mlflow = import_mlflow()
+    run = mlflow.start_run(**start)
+    try:
+        yield run
+        mlflow.end_run("FINISHED")
+    except BaseException as err:
+        uri = cfg.logger.tracking_uri
+        if not (is_server(uri) and server_answers(uri) is not None):
+            mlflow.end_run("FAILED")  # (a no-op when end_run("FINISHED") itself failed: it pops the run first)
+            raise
+        with short_http():
+            try:
+                mlflow.end_run("FAILED")
+            except Exception:  # noqa: BLE001 - the server is gone; the run stays RUNNING until resumed
+                pass
+        if not isinstance(err, Exception):
+            raise
+        raise TrackingServerLost(_lost_message(cfg, out, run.info.run_id, err)) from err
+
+
 @contextmanager
 def open_run(cfg: DictConfig) -> Iterator[RunContext]:
     """Decide fresh or resumed, open the MLflow run (a sweep's job as a child of the sweep's run),
-    build what the phases share; close the envs and end the MLflow run at the end."""
+    build what the phases share; close the envs and end the MLflow run at the end. A tracking server
+    that does not answer fails before anything else (``prepare_store``); one that stops answering
+    mid-run ends the run with ``TrackingServerLost`` (see ``_mlflow_run``, tracking.metric_buffer)."""
+    exp_id = prepare_store(cfg.logger.tracking_uri, cfg.logger.experiment)
     out = Path(cfg.paths.output_dir)
     out.mkdir(parents=True, exist_ok=True)
-    mlflow = import_mlflow()
-    exp_id = prepare_store(cfg.logger.tracking_uri, cfg.logger.experiment)
     resumed = _resume_decision(cfg, out)
     BUFFER.drop()
     BUFFER.autocommit = cfg.budget.checkpoint_every <= 0
@@ -118,7 +168,7 @@ def open_run(cfg: DictConfig) -> Iterator[RunContext]:
     if os.environ.get(PARENT_ENV) and resumed is None:
         tags["mlflow.parentRunId"] = os.environ[PARENT_ENV]  # a job of a sweep: child of its parent run
     start = {"run_id": resumed.run_id} if resumed else {"experiment_id": exp_id, "run_name": cfg.run_name}
-    with mlflow.start_run(**start) as run:
+    with _mlflow_run(cfg, out, start) as run:
         if resumed is None:
             _record_start(cfg, out, tags)
         else:

@@ -5,6 +5,13 @@ checkpoint first (a write-ahead log), then to MLflow. A run killed with -9 befor
 disk regenerates the interval when it resumes; one killed after it finds the interval in the
 checkpoint and writes what MLflow does not have yet (``write_missing``). So no metric is lost and none
 is logged twice. Without checkpointing every ``log`` call commits at once (still one batch).
+
+The same log covers a tracking server that stops answering mid-run (docs/dashboard.md): the write
+after a checkpoint is the first MLflow call to fail, and the run ends there (run.context.open_run
+raises ``TrackingServerLost``) instead of training on while metrics pile up in memory. So only the
+last checkpoint's interval can be missing from MLflow, and ``resume=true`` (once the server answers)
+writes exactly those (``write_missing``); a run never writes checkpoint N+1 after failing to write
+checkpoint N's metrics. Without checkpointing there is nothing to resume: the run must be redone.
 """
 
 from __future__ import annotations

@@ -7,6 +7,7 @@ The store and the experiment are created here, in the launching process, before 
 
 from __future__ import annotations
 
+import logging
 import os
 from typing import Any
 
@@ -57,9 +58,13 @@ class MLflowSweepCallback(Callback):
         if self.parent_id is None:
             return
 
-        from prompted_explore.tracking.mlflow_store import import_mlflow
+        from prompted_explore.tracking.mlflow_store import import_mlflow, is_server, masked_uri, server_answers
 
-        client = import_mlflow().tracking.MlflowClient(tracking_uri=_tracking_uri(config))
-        client.set_terminated(self.parent_id)
+        uri = _tracking_uri(config)
+        if is_server(uri) and server_answers(uri) is not None:  # gone mid-sweep: its jobs said so and how to resume
+            logging.getLogger(__name__).error("tracking server %s does not answer: sweep run %s stays RUNNING",
+                                              masked_uri(uri), self.parent_id)
+        else:
+            import_mlflow().tracking.MlflowClient(tracking_uri=uri).set_terminated(self.parent_id)
         os.environ.pop(PARENT_ENV, None)
         os.environ.pop(CONCURRENT_JOBS_ENV, None)
