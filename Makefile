@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 
 .DEFAULT_GOAL := help
 ARGS ?=
-.PHONY: help install train sweep reproduce-table table mlflow-ui demo test test-all lint bench eval-scenes scenes clean
+.PHONY: help install chromium train sweep reproduce-table table mlflow-ui mlflow-server screenshot demo test test-all lint bench eval-scenes scenes clean
 
 help: ## show this help
 	@grep -hE '^[a-zA-Z_-]+:.*?## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*?## "}; {printf "  \033[36m%-12s\033[0m %s\n", $$1, $$2}'
@@ -24,7 +24,15 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --quiet -e '.[dev]'
 	touch $(STAMP)
 
-install: $(STAMP) ## create .venv and install the package with its dev extra
+install: $(STAMP) chromium ## create .venv and install the package with its dev extra (and Debian's chromium)
+
+# The dashboard tests and `make screenshot` drive Debian's chromium through playwright (never a
+# downloaded browser). Idempotent: nothing happens when it is there; apt-get needs root (CI) or sudo.
+chromium: ## install Debian's chromium if it is missing (the dashboard tests, make screenshot)
+	@command -v chromium >/dev/null || { \
+	  if [ "$$(id -u)" = 0 ]; then apt-get update -q && apt-get install -y -q chromium; \
+	  elif sudo -n true 2>/dev/null; then sudo apt-get update -q && sudo apt-get install -y -q chromium; \
+	  else echo "chromium is missing and apt-get needs root: sudo apt-get install chromium (the dashboard tests need it)"; exit 1; fi; }
 
 train: $(STAMP) ## main job: LLM+SAC+push-first shaping, embedded LLM, quick budget (ARGS="budget=paper seed=1" ...)
 	$(PY) -m prompted_explore.train $(ARGS)
@@ -33,14 +41,31 @@ sweep: $(STAMP) ## Table I methods x 5 seeds, 2 local jobs (ARGS="budget=paper" 
 	$(PY) -m prompted_explore.train -m sweep=method_seeds hydra/launcher=joblib hydra.launcher.n_jobs=2 $(ARGS)
 
 PROFILE ?= paper
-reproduce-table: $(STAMP) ## run the missing runs (PROFILE=paper|quick), then Table I, figures, ablation into experiments/results/$(PROFILE)
-	$(PY) -m prompted_explore.analysis.reproduce --profile $(PROFILE)
+# the store: this SQLite file, or a tracking server (TRACKING_URI=http://127.0.0.1:5000, docs/dashboard.md)
+TRACKING_URI ?= sqlite:///$(CURDIR)/outputs/mlflow.db
+reproduce-table: $(STAMP) ## run the missing runs (PROFILE=paper|quick, TRACKING_URI=sqlite:///..|http://host:port), then Table I, figures, ablation into experiments/results/$(PROFILE)
+	$(PY) -m prompted_explore.analysis.reproduce --profile $(PROFILE) --tracking-uri '$(TRACKING_URI)'
 
-table: $(STAMP) ## Table I (mean, 95 % CI, seeds, paper figures) from the MLflow store into outputs/results
-	$(PY) -m prompted_explore.analysis.table --tracking-uri sqlite:///$(CURDIR)/outputs/mlflow.db --out outputs/results
+table: $(STAMP) ## Table I (mean, 95 % CI, seeds, paper figures) from TRACKING_URI (default: the SQLite store) into outputs/results
+	$(PY) -m prompted_explore.analysis.table --tracking-uri '$(TRACKING_URI)' --out outputs/results
 
-mlflow-ui: $(STAMP) ## serve the project's MLflow store on 127.0.0.1:5000 only
-	$(VENV)/bin/mlflow ui --backend-store-uri sqlite:///$(CURDIR)/outputs/mlflow.db --host 127.0.0.1 --port 5000
+MLFLOW_PORT ?= 5000
+# MLflow's GenAI job runners (eight huey processes) are of no use to this project: off
+MLFLOW_ENV := MLFLOW_SERVER_ENABLE_JOB_EXECUTION=false MLFLOW_DISABLE_TELEMETRY=true DO_NOT_TRACK=true
+DASHBOARD_LINK = $(PY) -m prompted_explore.analysis.dashboard --store $(CURDIR)/outputs/mlflow.db --ui http://127.0.0.1:$(1)
+mlflow-ui: $(STAMP) ## serve the project's MLflow store on 127.0.0.1:5000 only (prints the runs-table link)
+	@$(call DASHBOARD_LINK,5000)
+	$(MLFLOW_ENV) $(PY) -m mlflow ui --backend-store-uri sqlite:///$(CURDIR)/outputs/mlflow.db --host 127.0.0.1 --port 5000
+
+mlflow-server: $(STAMP) ## tracking server for runs on several machines: SQLite store + artifacts served from outputs/artifacts, on 127.0.0.1:5000 (MLFLOW_PORT=...; docs/dashboard.md)
+	@echo "runs log to it with logger.tracking_uri=http://127.0.0.1:$(MLFLOW_PORT)"
+	@$(call DASHBOARD_LINK,$(MLFLOW_PORT))
+	$(MLFLOW_ENV) $(PY) -m mlflow server --backend-store-uri sqlite:///$(CURDIR)/outputs/mlflow.db \
+	  --artifacts-destination $(CURDIR)/outputs/artifacts --host 127.0.0.1 --port $(MLFLOW_PORT) --workers 1
+
+STORE ?= $(CURDIR)/outputs/mlflow.db
+screenshot: $(STAMP) chromium ## docs/img/dashboard.png: eval/success_rate of the newest sweep in STORE (a SQLite file), in headless chromium
+	$(PY) experiments/dashboard_screenshot.py --store $(STORE) --out docs/img/dashboard.png --runs-out docs/img/dashboard_runs.png
 
 demo: $(STAMP) ## render one heuristic episode (high occlusion) to outputs/demo/episode.gif
 	$(PY) -m prompted_explore.demo --occlusion high --seed 0
