@@ -1,63 +1,40 @@
-"""Real servers for tests, on 127.0.0.1 only, stopped by the test that started them (also when it fails)."""
+"""Real servers for tests, on 127.0.0.1 only, stopped by the test that started them (also when it fails).
+
+The process handling (own session, stopped through its process group: `mlflow server`'s uvicorn
+children outlive a SIGTERM to the CLI alone) lives in prompted_explore.tracking.server, shared with
+experiments/dashboard_screenshot.py.
+"""
 
 from __future__ import annotations
 
-import socket
-import subprocess
-import sys
-import time
-import urllib.request
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
+from prompted_explore.tracking.server import MlflowServer, free_port, stop_group, wait_for
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def wait_for(url: str, proc: subprocess.Popen, log: Path, seconds: float = 90.0) -> None:
-    """Poll ``url`` until it answers; fail with the server's log if it exits or stays silent."""
-    deadline = time.monotonic() + seconds
-    while time.monotonic() < deadline:
-        if proc.poll() is not None:
-            raise RuntimeError(f"server exited ({proc.returncode}): {log.read_text()[-3000:]}")
-        try:
-            urllib.request.urlopen(url, timeout=2)
-            return
-        except OSError:
-            time.sleep(0.5)
-    raise RuntimeError(f"server did not answer {url} within {seconds:.0f} s: {log.read_text()[-3000:]}")
+__all__ = ["MlflowServer", "free_port", "mlflow_server", "restartable_mlflow_server", "stop", "wait_for"]
+stop = stop_group
 
 
-def stop(proc: subprocess.Popen) -> None:
-    if proc.poll() is None:
-        proc.terminate()
-        try:
-            proc.wait(timeout=15)
-        except subprocess.TimeoutExpired:
-            proc.kill()
-            proc.wait()
+@contextmanager
+def restartable_mlflow_server(folder: Path, port: int | None = None) -> Iterator[MlflowServer]:
+    """``mlflow server`` with a SQLite backend (``folder/server.db``) and a local artifact root
+    (``folder/artifacts``) served over HTTP (the multi-machine setup), on a fixed port: the test may
+    ``crash`` it and ``start`` it again on the same port and database; stopped at the end whatever
+    state the test left it in."""
+    folder = Path(folder)
+    server = MlflowServer(f"sqlite:///{folder}/server.db", folder / "mlflow-server.log", folder / "artifacts", port)
+    try:
+        server.start()
+        yield server
+    finally:
+        server.stop()
 
 
 @contextmanager
 def mlflow_server(folder: Path, port: int | None = None) -> Iterator[str]:
     """``mlflow server`` with a SQLite backend and a local artifact root under ``folder``, serving
     artifacts over HTTP (the multi-machine setup); yields its tracking URI."""
-    folder = Path(folder)
-    folder.mkdir(parents=True, exist_ok=True)
-    port = port or free_port()
-    log = folder / "mlflow-server.log"
-    cmd = [sys.executable, "-m", "mlflow", "server", "--backend-store-uri", f"sqlite:///{folder}/server.db",
-           "--artifacts-destination", str(folder / "artifacts"), "--host", "127.0.0.1", "--port", str(port),
-           "--workers", "1"]
-    with log.open("w") as out:
-        proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, start_new_session=True)
-    try:
-        uri = f"http://127.0.0.1:{port}"
-        wait_for(uri + "/health", proc, log)
-        yield uri
-    finally:
-        stop(proc)
+    with restartable_mlflow_server(folder, port) as server:
+        yield server.uri
