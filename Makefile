@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 
 .DEFAULT_GOAL := help
 ARGS ?=
-.PHONY: help install train sweep sweep-ray sweep-slurm reproduce-table table mlflow-ui demo test test-all lint bench eval-scenes scenes clean
+.PHONY: help install chromium train sweep sweep-ray sweep-slurm reproduce-table table mlflow-ui mlflow-server screenshot demo test test-all lint bench eval-scenes scenes clean
 
 help: ## show this help
 	@grep -hE '^[a-zA-Z_-]+:.*?## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*?## "}; {printf "  \033[36m%-12s\033[0m %s\n", $$1, $$2}'
@@ -24,7 +24,15 @@ $(STAMP): pyproject.toml
 	$(PY) -m pip install --quiet -e '.[dev]'
 	touch $(STAMP)
 
-install: $(STAMP) ## create .venv and install the package with its dev extra
+install: $(STAMP) chromium ## create .venv and install the package with its dev extra (and Debian's chromium)
+
+# The dashboard tests and `make screenshot` drive Debian's chromium through playwright (never a
+# downloaded browser). Idempotent: nothing happens when it is there; apt-get needs root (CI) or sudo.
+chromium: ## install Debian's chromium if it is missing (the dashboard tests, make screenshot)
+	@command -v chromium >/dev/null || { \
+	  if [ "$$(id -u)" = 0 ]; then apt-get update -q && apt-get install -y -q chromium; \
+	  elif sudo -n true 2>/dev/null; then sudo apt-get update -q && sudo apt-get install -y -q chromium; \
+	  else echo "chromium is missing and apt-get needs root: sudo apt-get install chromium (the dashboard tests need it)"; exit 1; fi; }
 
 train: $(STAMP) ## main job: LLM+SAC+push-first shaping, embedded LLM, quick budget (ARGS="budget=paper seed=1" ...)
 	$(PY) -m prompted_explore.train $(ARGS)
@@ -32,10 +40,15 @@ train: $(STAMP) ## main job: LLM+SAC+push-first shaping, embedded LLM, quick bud
 sweep: $(STAMP) ## Table I methods x 5 seeds, 2 local jobs (ARGS="budget=paper" ...), one parent MLflow run
 	$(PY) -m prompted_explore.train -m sweep=method_seeds hydra/launcher=joblib hydra.launcher.n_jobs=2 $(ARGS)
 
+# The project's store, as conf/logger/mlflow.yaml names it (read, not repeated; evaluated when used), and
+# the store a command works on: that SQLite file, or a tracking server (TRACKING_URI=http://127.0.0.1:5000,
+# docs/dashboard.md)
+DEFAULT_STORE = $(shell $(PY) -m prompted_explore.tracking.mlflow_store)
+TRACKING_URI ?= $(DEFAULT_STORE)
+
 # Cluster sweeps (docs/cluster.md): the jobs run on other machines, so they log to an MLflow tracking
 # server (TRACKING_URI=http://<host>:<port>), never to the SQLite file of this checkout.
 SWEEP ?= method_seeds
-TRACKING_URI ?=
 define need_server
 	@case "$(TRACKING_URI)" in http://*|https://*) ;; *) echo "set TRACKING_URI=http://<mlflow-server>:<port>: the jobs of a cluster sweep log to a tracking server (docs/cluster.md)"; exit 2;; esac
 endef
@@ -50,14 +63,29 @@ sweep-slurm: $(STAMP) ## sweep as SLURM jobs, from the login node: TRACKING_URI=
 	$(PY) -m prompted_explore.train -m sweep=$(SWEEP) hydra/launcher=slurm logger.tracking_uri=$(TRACKING_URI) $(ARGS)
 
 PROFILE ?= paper
-reproduce-table: $(STAMP) ## run the missing runs (PROFILE=paper|quick), then Table I, figures, ablation into experiments/results/$(PROFILE)
-	$(PY) -m prompted_explore.analysis.reproduce --profile $(PROFILE)
+reproduce-table: $(STAMP) ## run the missing runs (PROFILE=paper|quick, TRACKING_URI=sqlite:///..|http://host:port), then Table I, figures, ablation into experiments/results/$(PROFILE)
+	$(PY) -m prompted_explore.analysis.reproduce --profile $(PROFILE) --tracking-uri '$(TRACKING_URI)'
 
-table: $(STAMP) ## Table I (mean, 95 % CI, seeds, paper figures) from the MLflow store into outputs/results
-	$(PY) -m prompted_explore.analysis.table --out outputs/results
+table: $(STAMP) ## Table I (mean, 95 % CI, seeds, paper figures) from TRACKING_URI (default: the SQLite store) into outputs/results
+	$(PY) -m prompted_explore.analysis.table --tracking-uri '$(TRACKING_URI)' --out outputs/results
 
-mlflow-ui: $(STAMP) ## serve the project's MLflow store on 127.0.0.1:5000 only
-	MLFLOW_SERVER_ENABLE_JOB_EXECUTION=false $(VENV)/bin/mlflow ui --backend-store-uri "$$($(PY) -m prompted_explore.tracking.mlflow_store)" --host 127.0.0.1 --port 5000
+MLFLOW_PORT ?= 5000
+# MLflow's GenAI job runners (eight huey processes) are of no use to this project: off
+MLFLOW_ENV := MLFLOW_SERVER_ENABLE_JOB_EXECUTION=false MLFLOW_DISABLE_TELEMETRY=true DO_NOT_TRACK=true
+DASHBOARD_LINK = $(PY) -m prompted_explore.analysis.dashboard --store $(STORE) --ui http://127.0.0.1:$(1)
+mlflow-ui: $(STAMP) ## serve the project's MLflow store on 127.0.0.1:5000 only (prints the runs-table link)
+	@$(call DASHBOARD_LINK,5000)
+	$(MLFLOW_ENV) $(PY) -m mlflow ui --backend-store-uri $(DEFAULT_STORE) --host 127.0.0.1 --port 5000
+
+mlflow-server: $(STAMP) ## tracking server for runs on several machines: SQLite store + artifacts served from outputs/artifacts, on 127.0.0.1:5000 (MLFLOW_PORT=...; docs/dashboard.md)
+	@echo "runs log to it with logger.tracking_uri=http://127.0.0.1:$(MLFLOW_PORT)"
+	@$(call DASHBOARD_LINK,$(MLFLOW_PORT))
+	$(MLFLOW_ENV) $(PY) -m mlflow server --backend-store-uri $(DEFAULT_STORE) \
+	  --artifacts-destination $(CURDIR)/outputs/artifacts --host 127.0.0.1 --port $(MLFLOW_PORT) --workers 1
+
+STORE ?= $(patsubst sqlite:///%,%,$(DEFAULT_STORE))
+screenshot: $(STAMP) chromium ## docs/img/dashboard.png: eval/success_rate of the newest sweep in STORE (a SQLite file), in headless chromium
+	$(PY) experiments/dashboard_screenshot.py --store $(STORE) --out docs/img/dashboard.png --runs-out docs/img/dashboard_runs.png
 
 demo: $(STAMP) ## render one heuristic episode (high occlusion) to outputs/demo/episode.gif
 	$(PY) -m prompted_explore.demo --occlusion high --seed 0

@@ -1,37 +1,22 @@
-"""Real servers for tests, on 127.0.0.1 only, stopped by the test that started them (also when it fails)."""
+"""Real servers for tests, on 127.0.0.1 only, stopped by the test that started them (also when it fails).
+
+The process handling (own session, stopped through its process group: `mlflow server`'s uvicorn
+children outlive a SIGTERM to the CLI alone) lives in prompted_explore.tracking.server, shared with
+experiments/dashboard_screenshot.py.
+"""
 
 from __future__ import annotations
 
 import os
-import signal
-import socket
-import subprocess
-import sys
 import time
-import urllib.request
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
+from prompted_explore.tracking.server import MlflowServer, free_port, stop_group, wait_for
 
-def free_port() -> int:
-    with socket.socket() as s:
-        s.bind(("127.0.0.1", 0))
-        return s.getsockname()[1]
-
-
-def wait_for(url: str, proc: subprocess.Popen, log: Path, seconds: float = 90.0) -> None:
-    """Poll ``url`` until it answers; fail with the server's log if it exits or stays silent."""
-    deadline = time.monotonic() + seconds
-    while time.monotonic() < deadline:
-        if proc.poll() is not None:
-            raise RuntimeError(f"server exited ({proc.returncode}): {log.read_text()[-3000:]}")
-        try:
-            urllib.request.urlopen(url, timeout=2)
-            return
-        except OSError:
-            time.sleep(0.5)
-    raise RuntimeError(f"server did not answer {url} within {seconds:.0f} s: {log.read_text()[-3000:]}")
+__all__ = ["MlflowServer", "free_port", "mlflow_server", "restartable_mlflow_server", "stop", "wait_for"]
+stop = stop_group
 
 
 def session_alive(session: int) -> list[str]:
@@ -70,37 +55,28 @@ def kill_session(session: int, sig: int) -> None:
             pass
 
 
-def stop(proc: subprocess.Popen) -> None:
-    """Stop a server started in a session of its own with everything it spawned (``mlflow server``
-    leaves its job consumers running when only its own process is terminated); fail if any survives."""
-    kill_session(proc.pid, signal.SIGTERM)
-    if not wait_gone(proc.pid, 15.0):
-        kill_session(proc.pid, signal.SIGKILL)
-        wait_gone(proc.pid, 10.0)
-    proc.wait()
-    left = session_alive(proc.pid)
-    assert not left, f"processes left after stopping the server: {left}"
+
+@contextmanager
+def restartable_mlflow_server(folder: Path, port: int | None = None) -> Iterator[MlflowServer]:
+    """``mlflow server`` with a SQLite backend (``folder/server.db``) and a local artifact root
+    (``folder/artifacts``) served over HTTP (the multi-machine setup), on a fixed port: the test may
+    ``crash`` it and ``start`` it again on the same port and database; stopped at the end whatever
+    state the test left it in."""
+    folder = Path(folder)
+    server = MlflowServer(f"sqlite:///{folder}/server.db", folder / "mlflow-server.log", folder / "artifacts", port)
+    try:
+        server.start()
+        yield server
+    finally:
+        session = server.proc.pid if server.proc is not None else None
+        server.stop()
+        if session is not None:  # the server's whole session is gone (mlflow server spawns helpers)
+            assert wait_gone(session, 10.0), f"processes left after stopping the server: {session_alive(session)}"
 
 
 @contextmanager
 def mlflow_server(folder: Path, port: int | None = None) -> Iterator[str]:
     """``mlflow server`` with a SQLite backend and a local artifact root under ``folder``, serving
     artifacts over HTTP (the multi-machine setup); yields its tracking URI."""
-    folder = Path(folder)
-    folder.mkdir(parents=True, exist_ok=True)
-    port = port or free_port()
-    log = folder / "mlflow-server.log"
-    cmd = [sys.executable, "-m", "mlflow", "server", "--backend-store-uri", f"sqlite:///{folder}/server.db",
-           "--artifacts-destination", str(folder / "artifacts"), "--host", "127.0.0.1", "--port", str(port),
-           "--workers", "1"]
-    # the server's job runner (GenAI scheduled jobs) would start 8 consumer processes of its own: the tests
-    # need none of them, and each costs seconds of CPU to start
-    env = {**os.environ, "MLFLOW_SERVER_ENABLE_JOB_EXECUTION": "false"}
-    with log.open("w") as out:
-        proc = subprocess.Popen(cmd, stdout=out, stderr=subprocess.STDOUT, start_new_session=True, env=env)
-    try:
-        uri = f"http://127.0.0.1:{port}"
-        wait_for(uri + "/health", proc, log)
-        yield uri
-    finally:
-        stop(proc)
+    with restartable_mlflow_server(folder, port) as server:
+        yield server.uri

@@ -72,3 +72,12 @@ def test_the_default_store_is_named_once_and_the_analysis_reads_it(tmp_path):
     assert configured_tracking_uri(tmp_path) == cfg.logger.tracking_uri == f"sqlite:///{tmp_path}/outputs/mlflow.db"
     assert configured_tracking_uri() == f"sqlite:///{PROJECT_ROOT}/outputs/mlflow.db"
     assert Path(PROJECT_ROOT / "conf" / "logger" / "mlflow.yaml").exists()
+
+
+def test_a_password_inside_a_tracking_uri_never_reaches_params_or_messages():
+    from prompted_explore.tracking.mlflow_store import masked_uri
+
+    flat = flatten({"logger": {"tracking_uri": "https://alice:pw-555@mlflow.example:5000", "experiment": "x"}})
+    assert flat["logger.tracking_uri"] == "https://***@mlflow.example:5000" and "pw-555" not in str(flat)
+    assert masked_uri("logger.tracking_uri=http://u:p@h:1 --out o") == "logger.tracking_uri=http://***@h:1 --out o"
+    assert masked_uri("sqlite:////tmp/a@b/mlflow.db") == "sqlite:////tmp/a@b/mlflow.db"  # no user part: unchanged
