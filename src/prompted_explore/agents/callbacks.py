@@ -6,6 +6,7 @@ from __future__ import annotations
 
 import time
 from collections import deque
+from dataclasses import dataclass
 
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
@@ -14,22 +15,38 @@ from prompted_explore.evaluation.evaluator import evaluate_policy, metrics_from_
 from prompted_explore.tracking.metric_buffer import BUFFER
 
 
+@dataclass(frozen=True)
+class Monitoring:
+    """What the callback watches and how often (the ``budget`` and ``logger`` groups' keys): deterministic
+    evaluations every ``eval_every`` env steps of ``eval_episodes`` episodes from ``seed``, the success
+    ``thresholds`` whose first crossing is logged as time_to_success, training counters every ``log_every``
+    steps, a progress bar over ``total_steps``."""
+
+    eval_every: int
+    eval_episodes: int
+    thresholds: tuple[float, ...]
+    seed: int
+    total_steps: int
+    log_every: int = 100
+    progress: bool = True
+
+
 class TrainingCallback(BaseCallback):
-    def __init__(self, eval_env, eval_every: int, eval_episodes: int, thresholds, seed: int, total_steps: int,
-                 log_every: int = 100, progress: bool = True, make_policy=None, step_offset: int = 0,
+    def __init__(self, eval_env, monitoring: Monitoring, make_policy=None, step_offset: int = 0,
                  reached: dict | None = None) -> None:
         super().__init__()
+        m = monitoring
         self.make_policy = make_policy  # () -> policy(obs, info); default: the model, deterministic
         self.step_offset = step_offset  # env steps already spent by an earlier phase (the gate's low level)
         self.eval_env = eval_env
-        self.eval_every = eval_every
-        self.eval_episodes = eval_episodes
-        self.thresholds = sorted(float(t) for t in thresholds)
+        self.eval_every = m.eval_every
+        self.eval_episodes = m.eval_episodes
+        self.thresholds = sorted(float(t) for t in m.thresholds)
         self.reached: dict[float, int] = reached if reached is not None else {}
-        self.seed = seed
-        self.total_steps = total_steps
-        self.log_every = log_every
-        self.progress = progress
+        self.seed = m.seed
+        self.total_steps = m.total_steps
+        self.log_every = m.log_every
+        self.progress = m.progress
         self.recent = deque(maxlen=50)
         self.history: list[dict] = []
         self._bar = None

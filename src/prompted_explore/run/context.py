@@ -16,6 +16,7 @@ from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf
 
+from prompted_explore.agents.callbacks import Monitoring
 from prompted_explore.agents.checkpoint import read_checkpoint, replay_metrics, write_checkpoint
 from prompted_explore.agents.low_level_snapshot import find_snapshot, sac_phase_key
 from prompted_explore.agents.run_state import RunState
@@ -63,6 +64,12 @@ class RunContext:
     def gate_boundary(self) -> int:
         """The env step at which the gate method's SAC phase ends."""
         return int(self.total_steps * self.cfg.gate.low_level_fraction)
+
+    def monitoring(self) -> Monitoring:
+        """What the training callbacks evaluate and log, from ``budget`` and ``logger``."""
+        b, lg = self.cfg.budget, self.cfg.logger
+        return Monitoring(b.eval_every, b.eval_episodes, tuple(b.thresholds), self.cfg.seed, self.total_steps,
+                          lg.log_every, lg.progress_bar)
 
     def snapshot_dir(self) -> Path | None:
         """Where the SAC phase shared by the gate method and llm_sac_shaping of this seed is kept."""

@@ -71,8 +71,7 @@ class TrainSac:
         cfg, state = ctx.cfg, ctx.resumed
         env = build_env(cfg, training=True)
         ctx.closing.append(env)
-        cb = TrainingCallback(ctx.eval_env, cfg.budget.eval_every, cfg.budget.eval_episodes, cfg.budget.thresholds,
-                              cfg.seed, ctx.total_steps, cfg.logger.log_every, cfg.logger.progress_bar, reached=ctx.reached)
+        cb = TrainingCallback(ctx.eval_env, ctx.monitoring(), reached=ctx.reached)
         if state is not None:
             model = restore_model(ctx.ckpt_dir, GuidedSAC, env)
             model.mixer = ctx.mixer
@@ -160,9 +159,8 @@ class TrainGate:
         ctx.closing.append(env)
         env.t = offset  # the guidance window counts env steps of the whole method
         gate = None
-        cb = TrainingCallback(ctx.eval_env, cfg.budget.eval_every, cfg.budget.eval_episodes, cfg.budget.thresholds,
-                              cfg.seed, ctx.total_steps, cfg.logger.log_every, cfg.logger.progress_bar,
-                              make_policy=lambda: GatePolicy(gate, low_level), step_offset=offset, reached=ctx.reached)
+        cb = TrainingCallback(ctx.eval_env, ctx.monitoring(), make_policy=lambda: GatePolicy(gate, low_level),
+                              step_offset=offset, reached=ctx.reached)
         if state.phase_timesteps > 0:
             gate = restore_model(ctx.ckpt_dir, PPO, Monitor(env))
         continue_from(state, ctx.mixer, cb)
