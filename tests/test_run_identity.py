@@ -120,6 +120,15 @@ def test_an_unguided_run_is_not_identified_by_the_proposer_it_never_calls():
     assert config_hash(_compose(["experiment=llm_sac_shaping", "proposer.max_tokens=32"])) != guided
 
 
+def test_a_run_without_the_gate_is_not_identified_by_the_gate_terms_it_never_uses():
+    base = config_hash(_compose(["experiment=sac_shaping"]))
+    assert config_hash(_compose(["experiment=sac_shaping", "gate.target_grasp_rate=0.3"])) == base
+    assert config_hash(_compose(["experiment=sac_shaping", "gate.mode_prior=null"])) == base
+    gated = config_hash(_compose(["experiment=llm_sac_ppo_gate"]))
+    assert config_hash(_compose(["experiment=llm_sac_ppo_gate", "gate.target_grasp_rate=0.3"])) != gated
+    assert config_hash(_compose(["experiment=llm_sac_ppo_gate", "gate=ppo_uniform"])) != gated
+
+
 def test_a_broken_identity_file_gives_a_clear_error_and_auto_sets_it_aside(tmp_path):
     """A half-written or hand-edited identity.json: resume=true refuses it naming the file; resume=auto
     never continues its checkpoint but keeps it aside."""

@@ -155,6 +155,61 @@ def test_gate_reward_is_potential_based():
     assert r == pytest.approx(-0.1, abs=1e-6)
 
 
+class _ModeLowLevel:
+    """A test double for the SAC low level whose mode is decided by the observation's first entry
+    (grasp when it is positive), so the gate's prior can be checked against a known answer."""
+
+    def predict(self, obs, deterministic=True):
+        import numpy as np
+
+        a = np.zeros(9, dtype=np.float32)
+        a[0] = 1.0 if float(np.asarray(obs).reshape(-1)[0]) > 0 else -1.0
+        return a, None
+
+
+@pytest.mark.parametrize("prior", [0.9, 0.7])
+def test_an_untrained_gate_with_the_mode_prior_follows_the_low_levels_mode(prior):
+    """gate.mode_prior = p: before any PPO update the gate picks the low level's own mode with
+    probability p (argmax: always), in both directions; the uniform gate does not."""
+    import numpy as np
+    import torch as th
+    from stable_baselines3 import PPO
+
+    from prompted_explore.agents.ppo_gate import GateConfig, GateEnv, GatePolicy, ModePriorPolicy, with_mode
+    from prompted_explore.envs.env import PushGraspEnv
+
+    env = GateEnv(PushGraspEnv(max_primitives=3), _ModeLowLevel(), GateConfig(mode_prior=prior))
+    obs, _ = env.reset(seed=0, options={"occlusion": "low"})
+    assert env.observation_space.shape[0] == obs.shape[0] == env.env.observation_space.shape[0] + 1
+    gate = PPO(ModePriorPolicy, env, seed=0, device="cpu", n_steps=8, batch_size=8,
+               policy_kwargs={"net_arch": [64, 64], "mode_prior": prior})
+    policy = GatePolicy(gate, _ModeLowLevel(), prior)
+    rng = np.random.default_rng(0)
+    for _ in range(20):
+        raw = rng.uniform(-1, 1, size=env.env.observation_space.shape).astype(np.float32)
+        want = 1 if raw[0] > 0 else 0
+        assert (policy(raw, {})[0] >= 0) == (want == 1)  # deterministic: the low level's mode
+        dist = gate.policy.get_distribution(th.as_tensor(with_mode(raw, 1.0 if want else -1.0))[None])
+        p_follow = float(dist.distribution.probs[0, want].detach())
+        assert p_follow == pytest.approx(prior, abs=0.02)  # f(s) starts near 0 (SB3's output gain 0.01)
+    # the uniform gate (mode_prior None) sees no mode feature and starts at p ~ 0.5
+    env_u = GateEnv(PushGraspEnv(max_primitives=3), _ModeLowLevel(), GateConfig())
+    env_u.reset(seed=0, options={"occlusion": "low"})
+    gate_u = PPO("MlpPolicy", env_u, seed=0, device="cpu", n_steps=8, batch_size=8)
+    probs = gate_u.policy.get_distribution(th.as_tensor(obs[:-1])[None]).distribution.probs
+    assert float(probs.max()) < 0.55
+    env.close(), env_u.close()
+
+
+def test_gate_mode_prior_out_of_range_is_refused():
+    from prompted_explore.agents.ppo_gate import GateConfig
+
+    with pytest.raises(ValueError, match="mode_prior"):
+        GateConfig(mode_prior=1.0)
+    with pytest.raises(ValueError, match="mode_prior"):
+        GateConfig(mode_prior=0.2)
+
+
 def _kill_and_resume(tmp_path, overrides, killed_when, total, resume="true"):
     """Start a real training process, SIGKILL it once ``killed_when(state.json)`` holds, resume it;
     returns (state at the kill, MLflow client, the run)."""

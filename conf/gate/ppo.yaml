@@ -8,9 +8,13 @@ name: ppo
 enabled: true
 k_prog: 0.5              # weight of the potential-based progress term
 k_grasp: 0.02            # deters premature grasps
-target_grasp_rate: 0.5   # dual ascent drives the episode grasp rate towards this
+target_grasp_rate: 0.9   # dual ascent holds the episode grasp rate at most here: SAC + shaping's own rate
+                         # (no LLM, paper scale, 0a6226a: 0.916 / 0.963 / 0.817 per-episode in the final
+                         # evaluation of seeds 0-2, mean 0.90); 0.5 (ppo_uniform) forced a push per grasp
 dual_lr: 0.05
 lambda_init: 0.0
 clearance: 0.04          # normalises Phi (room a finger needs beside the target, m)
+mode_prior: 0.9          # the untrained gate picks the low level's own mode with this probability
+                         # (agents/ppo_gate.py); null: the uniform start (gate=ppo_uniform)
 low_level: null
 low_level_fraction: 0.7

@@ -111,6 +111,7 @@ class GateConf:
     dual_lr: float = MISSING
     lambda_init: float = MISSING
     clearance: float = MISSING
+    mode_prior: Optional[float] = MISSING  # P(untrained gate picks the low level's mode); None: uniform start
     low_level: Optional[str] = MISSING  # path to a SAC .zip or runs:/<run_id>/model.zip; None: train it first
     low_level_fraction: float = MISSING  # share of the budget for the low-level SAC when it is trained here
 

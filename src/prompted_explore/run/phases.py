@@ -26,7 +26,7 @@ from prompted_explore.agents.callbacks import TrainingCallback
 from prompted_explore.agents.checkpoint import CheckpointCallback, continue_from, restore_model
 from prompted_explore.agents.guided_sac import GuidedSAC
 from prompted_explore.agents.low_level_snapshot import MODEL, PROPOSALS, SnapshotCallback, donor_metrics
-from prompted_explore.agents.ppo_gate import GateConfig, GateEnv, GatePolicy
+from prompted_explore.agents.ppo_gate import GateConfig, GateEnv, GatePolicy, ModePriorPolicy
 from prompted_explore.agents.run_state import GATE, RunState
 from prompted_explore.agents.run_state import SAC as SAC_PHASE
 from prompted_explore.envs.env import PushGraspEnv
@@ -154,12 +154,12 @@ class TrainGate:
 
     def run(self, ctx: RunContext, prev: PhaseResult) -> PhaseResult:
         cfg, state, offset, low_level = ctx.cfg, prev.state, prev.steps, prev.model
-        env = GateEnv(PushGraspEnv(config=OmegaConf.to_container(cfg.env, resolve=True)), low_level, _gate_config(cfg),
-                      ctx.mixer)
+        gate_cfg = _gate_config(cfg)
+        env = GateEnv(PushGraspEnv(config=OmegaConf.to_container(cfg.env, resolve=True)), low_level, gate_cfg, ctx.mixer)
         ctx.closing.append(env)
         env.t = offset  # the guidance window counts env steps of the whole method
-        gate = None
-        cb = TrainingCallback(ctx.eval_env, ctx.monitoring(), make_policy=lambda: GatePolicy(gate, low_level),
+        gate, prior = None, gate_cfg.mode_prior
+        cb = TrainingCallback(ctx.eval_env, ctx.monitoring(), make_policy=lambda: GatePolicy(gate, low_level, prior),
                               step_offset=offset, reached=ctx.reached)
         if state.phase_timesteps > 0:
             gate = restore_model(ctx.ckpt_dir, PPO, Monitor(env))
@@ -179,7 +179,7 @@ class TrainGate:
         sources = dict(prev.sources)
         for k, v in env.sources.items():
             sources[k] = sources.get(k, 0) + v
-        return PhaseResult(gate, GatePolicy(gate, low_level), ctx.total_steps, sources, prev.history + cb.history)
+        return PhaseResult(gate, GatePolicy(gate, low_level, prior), ctx.total_steps, sources, prev.history + cb.history)
 
     @staticmethod
     def _callbacks(ctx: RunContext, cb: TrainingCallback, env: GateEnv, prev: PhaseResult) -> list:
@@ -194,14 +194,15 @@ class TrainGate:
 def _gate_config(cfg) -> GateConfig:
     g = cfg.gate
     return GateConfig(k_prog=g.k_prog, k_grasp=g.k_grasp, gamma=cfg.algo.gamma, target_grasp_rate=g.target_grasp_rate,
-                      dual_lr=g.dual_lr, lambda_init=g.lambda_init, clearance=g.clearance)
+                      dual_lr=g.dual_lr, lambda_init=g.lambda_init, clearance=g.clearance, mode_prior=g.mode_prior)
 
 
 def _new_gate(cfg, env: GateEnv) -> PPO:
-    p = cfg.algo.ppo
-    return PPO("MlpPolicy", Monitor(env), seed=cfg.seed, device="cpu", verbose=0, gamma=cfg.algo.gamma,
+    p, prior = cfg.algo.ppo, env.cfg.mode_prior
+    policy, kwargs = ("MlpPolicy", {}) if prior is None else (ModePriorPolicy, {"mode_prior": prior})
+    return PPO(policy, Monitor(env), seed=cfg.seed, device="cpu", verbose=0, gamma=cfg.algo.gamma,
                n_steps=p.n_steps, batch_size=p.batch_size, n_epochs=p.n_epochs, learning_rate=p.learning_rate,
-               ent_coef=p.ent_coef, policy_kwargs={"net_arch": list(p.net_arch)})
+               ent_coef=p.ent_coef, policy_kwargs={"net_arch": list(p.net_arch), **kwargs})
 
 
 def plan(ctx: RunContext) -> list:
