@@ -155,6 +155,19 @@ def test_gate_reward_is_potential_based():
     assert r == pytest.approx(-0.1, abs=1e-6)
 
 
+def test_the_evaluation_schedule_is_denser_early():
+    """budget.eval_early_every/until: evaluations every 250 steps to 5,000, then every 1,000 (paper)."""
+    from prompted_explore.agents.callbacks import Monitoring
+
+    m = Monitoring(1000, 30, (0.7,), 0, 30000, eval_early_every=250, eval_early_until=5000)
+    steps = [n for n in range(0, 30001) if m.evaluates_at(n)]
+    assert steps[:5] == [250, 500, 750, 1000, 1250] and 4750 in steps and 5250 not in steps
+    assert len(steps) == 20 + 25 and steps[-1] == 30000
+    assert [n for n in range(0, 3001) if Monitoring(1000, 30, (), 0, 3000).evaluates_at(n)] == [1000, 2000, 3000]
+    paper = _compose(["budget=paper"]).budget
+    assert (paper.eval_early_every, paper.eval_early_until) == (250, 5000)
+
+
 class _ModeLowLevel:
     """A test double for the SAC low level whose mode is decided by the observation's first entry
     (grasp when it is positive), so the gate's prior can be checked against a known answer."""

@@ -5,6 +5,8 @@ name: calib
 total_steps: 10000
 t_guide: 2000         # guidance window of this budget (heuristic-proposer calibration rows only)
 eval_every: 2000
+eval_early_every: 0   # no denser early evaluations
+eval_early_until: 0
 eval_episodes: 30
 final_eval_episodes: 60
 checkpoint_every: 0

@@ -2,7 +2,10 @@
 name: paper
 total_steps: 30000
 t_guide: 5000         # the paper's guidance window
-eval_every: 1000      # fine enough to tell 0.7 at 2k from 5k steps (Fig. 3); 30 evals x 30 episodes
+eval_every: 1000      # 30 evals x 30 episodes
+eval_early_every: 250 # and every 250 steps up to 5,000 (16 more): at the calibrated defaults both shaping
+eval_early_until: 5000  # rows passed 0.7 at the first 1,000-step evaluation (0a6226a), so Fig. 3's
+                        # time-to-0.7 was not resolved at 1,000 steps
 eval_episodes: 30
 final_eval_episodes: 200
 checkpoint_every: 2500   # model, replay buffer, schedule and RNG state

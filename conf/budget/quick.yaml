@@ -3,6 +3,8 @@ name: quick
 total_steps: 2000
 t_guide: 500          # guidance window of this budget (guidance=window)
 eval_every: 500
+eval_early_every: 0   # no denser early evaluations
+eval_early_until: 0
 eval_episodes: 15
 final_eval_episodes: 30
 checkpoint_every: 500   # model, replay buffer, schedule and RNG state

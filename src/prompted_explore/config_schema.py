@@ -76,6 +76,8 @@ class BudgetConf:
     total_steps: int = MISSING
     t_guide: int = MISSING  # the guidance window that guidance=window uses at this budget
     eval_every: int = MISSING
+    eval_early_every: int = MISSING  # denser evaluations up to eval_early_until (0: none), for time-to-success
+    eval_early_until: int = MISSING
     eval_episodes: int = MISSING
     final_eval_episodes: int = MISSING
     eval_scene_files: bool = MISSING

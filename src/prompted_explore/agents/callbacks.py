@@ -18,9 +18,10 @@ from prompted_explore.tracking.metric_buffer import BUFFER
 @dataclass(frozen=True)
 class Monitoring:
     """What the callback watches and how often (the ``budget`` and ``logger`` groups' keys): deterministic
-    evaluations every ``eval_every`` env steps of ``eval_episodes`` episodes from ``seed``, the success
-    ``thresholds`` whose first crossing is logged as time_to_success, training counters every ``log_every``
-    steps, a progress bar over ``total_steps``."""
+    evaluations every ``eval_every`` env steps of ``eval_episodes`` episodes from ``seed`` — and every
+    ``eval_early_every`` steps up to ``eval_early_until``, where time-to-success is decided when a method
+    learns within a few thousand steps —, the success ``thresholds`` whose first crossing is logged as
+    time_to_success, training counters every ``log_every`` steps, a progress bar over ``total_steps``."""
 
     eval_every: int
     eval_episodes: int
@@ -29,6 +30,15 @@ class Monitoring:
     total_steps: int
     log_every: int = 100
     progress: bool = True
+    eval_early_every: int = 0
+    eval_early_until: int = 0
+
+    def evaluates_at(self, n: int) -> bool:
+        """Whether env step ``n`` (> 0) ends with a periodic evaluation."""
+        if n <= 0:
+            return False
+        early = self.eval_early_every > 0 and n <= self.eval_early_until and n % self.eval_early_every == 0
+        return early or (self.eval_every > 0 and n % self.eval_every == 0)
 
 
 class TrainingCallback(BaseCallback):
@@ -39,7 +49,7 @@ class TrainingCallback(BaseCallback):
         self.make_policy = make_policy  # () -> policy(obs, info); default: the model, deterministic
         self.step_offset = step_offset  # env steps already spent by an earlier phase (the gate's low level)
         self.eval_env = eval_env
-        self.eval_every = m.eval_every
+        self.monitoring = m
         self.eval_episodes = m.eval_episodes
         self.thresholds = sorted(float(t) for t in m.thresholds)
         self.reached: dict[float, int] = reached if reached is not None else {}
@@ -111,7 +121,7 @@ class TrainingCallback(BaseCallback):
                                       succ=f"{metrics.get('train/success_rate', 0):.2f}")
         if self._bar is not None:
             self._bar.update(1)
-        if self.eval_every > 0 and n % self.eval_every == 0 and n > 0:
+        if self.monitoring.evaluates_at(n):
             metrics = self.evaluate(self.eval_episodes)
             BUFFER.log(metrics, n)
             self.history.append({"step": n, **metrics})
