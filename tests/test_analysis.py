@@ -231,3 +231,41 @@ def test_unguided_runs_stay_at_the_default_window_whatever_their_guidance_name_r
                          "params.guidance.name": ["False", "off", "window", "window"],
                          "params.guidance.t_guide": ["0", "0", "500", "1000"], "params.budget.t_guide": ["500"] * 4})
     assert list(at_default_window(runs).index) == [0, 1, 2]  # the other window (1000) is the only one dropped
+
+
+def test_grasp_bias_table_by_hand(tmp_path):
+    """Push share per level = pushes / (pushes + grasps) of the final evaluation, averaged over seeds;
+    runs of another budget or commit are left out when asked."""
+    import mlflow
+
+    from prompted_explore.analysis.grasp_bias import grasp_bias_table, select_runs, to_markdown
+
+    uri = f"sqlite:///{tmp_path}/mlflow.db"
+    client = mlflow.tracking.MlflowClient(tracking_uri=uri)
+    exp = client.create_experiment("prompted-explore")
+    # (method, seed, commit, budget, pushes/grasps overall, high, low, success high)
+    data = [("sac_sparse", 0, "abc1", "paper", (10, 90), (8, 32), (0, 20), 0.25),
+            ("sac_sparse", 1, "abc1", "paper", (30, 70), (20, 20), (2, 18), 0.75),
+            ("sac_shaping", 0, "abc1", "paper", (50, 50), (30, 10), (5, 15), 0.5),
+            ("sac_shaping", 1, "zzz9", "paper", (0, 100), (0, 40), (0, 20), 0.0),  # another commit
+            ("sac_sparse", 2, "abc1", "quick", (100, 0), (40, 0), (20, 0), 0.0)]  # another budget
+    for i, (method, seed, commit, budget, (p, g), (ph, gh), (pl, gl), sh) in enumerate(data):
+        run = client.create_run(exp, tags={"method": method, "seed": str(seed), "git_commit": commit + "0" * 36,
+                                           "config_hash": f"h{i}"})
+        client.log_param(run.info.run_id, "budget.name", budget)
+        for key, value in {"final/pushes": p, "final/grasps": g, "final/pushes/high": ph, "final/grasps/high": gh,
+                           "final/pushes/low": pl, "final/grasps/low": gl, "final/success_rate": 0.5,
+                           "final/success_rate/high": sh}.items():
+            client.log_metric(run.info.run_id, key, value)
+        client.set_terminated(run.info.run_id)
+    runs = select_runs(load_runs(uri), "paper", "abc1")
+    t = grasp_bias_table(runs).set_index("method")
+    assert list(t.index) == ["sac_sparse", "sac_shaping"] and t.loc["sac_sparse", "seeds"] == 2
+    assert t.loc["sac_sparse", "push_pct_all"] == pytest.approx(20.0)  # (10 % + 30 %) / 2
+    assert t.loc["sac_sparse", "push_pct_high"] == pytest.approx(35.0)  # (20 % + 50 %) / 2
+    assert t.loc["sac_sparse", "push_pct_low"] == pytest.approx(5.0)  # (0 % + 10 %) / 2
+    assert t.loc["sac_sparse", "success_pct_high"] == pytest.approx(50.0)
+    assert t.loc["sac_shaping", "push_pct_high"] == pytest.approx(75.0) and t.loc["sac_shaping", "seeds"] == 1
+    assert math.isnan(t.loc["sac_sparse", "push_pct_medium"])  # not logged: not invented
+    md = to_markdown(t.reset_index())
+    assert "| sac_sparse | 2 | 20.0 ± " in md and "| sac_shaping | 1 | 50.0 | 25.0 | – | 75.0 |" in md

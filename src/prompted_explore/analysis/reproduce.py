@@ -35,6 +35,8 @@ from prompted_explore.analysis.curves import (
     window_markdown,
     window_summary,
 )
+from prompted_explore.analysis.grasp_bias import grasp_bias_table, write_grasp_bias
+from prompted_explore.analysis.grasp_bias import to_markdown as grasp_bias_md
 from prompted_explore.analysis.table import TABLE_I, load_runs, table_one, to_markdown, write_table
 from prompted_explore.tracking.mlflow_store import configured_tracking_uri, masked_uri
 
@@ -159,6 +161,11 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
         written["window"] = plot_guidance_window(w, out, title=f"Guidance window ({title}; T_guide = 0: no LLM)")
         sections += ["## Guidance window", "", window_markdown(w), "",
                      "![guidance window](guidance_window.png)", ""]
+    if len(every):  # the grasp-bias diagnosis over every method present (sparse rows come with the ablation)
+        g = grasp_bias_table(every)
+        written["grasp_bias"] = write_grasp_bias(g, out)
+        sections += ["## Grasp bias: push share and success per occlusion level (final evaluation)", "",
+                     grasp_bias_md(g), ""]
     (out / "summary.md").write_text("\n".join(sections) + "\n")
     keep = [c for c in every.columns if c.startswith(("tags.method", "tags.seed", "tags.config_hash", "metrics.final/",
                                                       "metrics.time_to_success/", "run_id", "start_time", "end_time"))
