@@ -25,13 +25,14 @@ FILE = Path(__file__).with_name("fingerprints.json")
 TINY = ["budget=quick", "budget.total_steps=240", "budget.eval_every=60", "budget.eval_episodes=2",
         "budget.final_eval_episodes=3", "budget.checkpoint_every=120", "algo.learning_starts=40", "algo.batch_size=32",
         "logger.log_every=60", "logger.progress_bar=false", "logger.gif=false"]
-GATE = ["experiment=llm_sac_ppo_gate", "proposer=heuristic", "algo.ppo.n_steps=64", "algo.ppo.batch_size=32",
-        "gate.low_level_fraction=0.5"]
+GATE = ["experiment=llm_sac_ppo_gate", "gate=ppo_uniform", "proposer=heuristic", "algo.ppo.n_steps=64",
+        "algo.ppo.batch_size=32", "gate.low_level_fraction=0.5"]  # ppo_uniform: the gate the first three were made with
 # name -> overrides; "{low_level}" is the gate run's own trained low level
 SHAPES = {
     "guided_sac": ["experiment=heuristic_sac_shaping", "guidance.t_guide=100"],
     "sac_then_gate": [*GATE, "guidance.t_guide=100"],
     "gate_over_a_given_low_level": [*GATE, "guidance=off", "gate.low_level={low_level}"],
+    "gate_with_mode_prior": [*(o for o in GATE if o != "gate=ppo_uniform"), "guidance.t_guide=100"],  # gate=ppo, added later
 }
 TIMING = ("perf/", "time/fps", "time/time_elapsed")  # wall-clock figures differ between any two runs
 
