@@ -214,6 +214,44 @@ def test_an_untrained_gate_with_the_mode_prior_follows_the_low_levels_mode(prior
     env.close(), env_u.close()
 
 
+def test_a_relative_grasp_rate_target_is_the_low_levels_own_rate():
+    """target_grasp_rate null: lambda grows only when the gate grasps more often than the low level
+    would have in the same states; following the low level leaves it at 0."""
+    from prompted_explore.agents.ppo_gate import DualGraspRate, GateConfig, GateEnv
+    from prompted_explore.envs.env import PushGraspEnv
+
+    d = DualGraspRate(target=None, lr=0.1)
+    assert d.update(1.0, own_rate=1.0) == 0.0  # as often as the low level: no penalty
+    assert d.update(1.0, own_rate=0.5) == pytest.approx(0.05)
+    with pytest.raises(ValueError, match="own rate"):
+        d.update(1.0)
+
+    class PushingLowLevel(_ModeLowLevel):  # always pushes (in the air: the scene stays as it is)
+        def predict(self, obs, deterministic=True):
+            import numpy as np
+
+            a = np.zeros(9, dtype=np.float32)
+            a[0], a[5:9] = -1.0, [-1.0, -1.0, 1.0, -1.0]
+            return a, None
+
+    cfg = GateConfig(target_grasp_rate=None, dual_lr=0.1, mode_prior=0.9)
+    follow = GateEnv(PushGraspEnv(max_primitives=3), PushingLowLevel(), cfg)
+    follow.reset(seed=0, options={"occlusion": "low"})
+    done = False
+    while not done:  # the gate follows: three pushes, as the low level would
+        _, _, term, trunc, _ = follow.step(0)
+        done = term or trunc
+    assert follow.dual.value == 0.0
+    overrule = GateEnv(PushGraspEnv(max_primitives=3), PushingLowLevel(), cfg)
+    overrule.reset(seed=0, options={"occlusion": "high"})
+    done, n = False, 0
+    while not done:  # the gate grasps where the low level would push
+        _, _, term, trunc, _ = overrule.step(1)
+        done, n = term or trunc, n + 1
+    assert overrule.dual.value == pytest.approx(0.1)  # rate 1 against the low level's 0
+    follow.close(), overrule.close()
+
+
 def test_gate_mode_prior_out_of_range_is_refused():
     from prompted_explore.agents.ppo_gate import GateConfig
 

@@ -8,9 +8,10 @@ name: ppo
 enabled: true
 k_prog: 0.5              # weight of the potential-based progress term
 k_grasp: 0.02            # deters premature grasps
-target_grasp_rate: 0.9   # dual ascent holds the episode grasp rate at most here: SAC + shaping's own rate
-                         # (no LLM, paper scale, 0a6226a: 0.916 / 0.963 / 0.817 per-episode in the final
-                         # evaluation of seeds 0-2, mean 0.90); 0.5 (ppo_uniform) forced a push per grasp
+target_grasp_rate: null  # dual ascent holds the episode grasp rate at most at the low level's own rate in
+                         # the same states (agents/ppo_gate.py); a number fixes it: 0.5 (ppo_uniform) forced
+                         # a push per grasp, 0.9 cost 5.5 points over a low level grasping at 0.97
+                         # (docs/calibration.md#the-ppo-gate, no-LLM low levels)
 dual_lr: 0.05
 lambda_init: 0.0
 clearance: 0.04          # normalises Phi (room a finger needs beside the target, m)

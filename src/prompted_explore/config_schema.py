@@ -109,7 +109,7 @@ class GateConf:
     enabled: bool = MISSING
     k_prog: float = MISSING
     k_grasp: float = MISSING
-    target_grasp_rate: float = MISSING
+    target_grasp_rate: Optional[float] = MISSING  # None: the low level's own rate in the same states
     dual_lr: float = MISSING
     lambda_init: float = MISSING
     clearance: float = MISSING

@@ -8,7 +8,13 @@ two sides of the free gap) divided by the room a finger needs, capped at 1 — 1
 grasp can close, 0 while the target is boxed in; 0 when the target is gone. The shaping term is
 potential-based with the learner's own gamma, so it leaves the optimal gate unchanged.
 lambda_t is a Lagrange multiplier on the grasp rate, updated by dual ascent after every episode:
-lambda <- max(0, lambda + dual_lr * (episode grasp rate - target_grasp_rate)).
+lambda <- max(0, lambda + dual_lr * (episode grasp rate - target)). The target is
+``target_grasp_rate``, or — when that is None (the default of conf/gate/ppo.yaml) — the rate at which
+the low level itself would have grasped in the episode's states: the gate may then not grasp more
+often than the controller it sits on, and the constraint never asks for pushes the task does not need.
+A fixed target below a good low level's own rate does: measured over the no-LLM SAC + shaping low
+levels (docs/calibration.md#the-ppo-gate), a target of 0.9 under a low level that grasps at 0.97 grew
+lambda without bound and cost 5.5 points; 0.5 (``gate=ppo_uniform``) held the gates at a rate of 0.5.
 
 During the guidance window the low-level parameters can still come from a validated proposal of
 the chosen primitive (epsilon-greedy, as for SAC).
@@ -47,7 +53,7 @@ class GateConfig:
     k_prog: float = 0.5
     k_grasp: float = 0.02
     gamma: float = 0.95  # must equal the learner's gamma (potential-based shaping)
-    target_grasp_rate: float = 0.5
+    target_grasp_rate: float | None = 0.5  # None: the low level's own rate in the episode's states
     dual_lr: float = 0.05
     lambda_init: float = 0.0
     clearance: float = 0.04  # room a finger needs beside the target (m), normalises Phi
@@ -68,15 +74,19 @@ def progress_potential(abstraction: dict, clearance: float) -> float:
 
 
 class DualGraspRate:
-    """lambda_t by projected dual ascent on (grasp rate - target)."""
+    """lambda_t by projected dual ascent on (grasp rate - target); a ``target`` of None takes the
+    target of each update from its caller (the low level's own rate)."""
 
-    def __init__(self, target: float, lr: float, init: float = 0.0) -> None:
-        if not 0.0 <= target <= 1.0:
-            raise ValueError("target grasp rate must lie in [0, 1]")
+    def __init__(self, target: float | None, lr: float, init: float = 0.0) -> None:
+        if target is not None and not 0.0 <= target <= 1.0:
+            raise ValueError("target grasp rate must lie in [0, 1] or be null (the low level's own rate)")
         self.target, self.lr, self.value = target, lr, init
 
-    def update(self, grasp_rate: float) -> float:
-        self.value = max(0.0, self.value + self.lr * (grasp_rate - self.target))
+    def update(self, grasp_rate: float, own_rate: float | None = None) -> float:
+        target = self.target if self.target is not None else own_rate
+        if target is None:
+            raise ValueError("a relative grasp-rate target needs the low level's own rate")
+        self.value = max(0.0, self.value + self.lr * (grasp_rate - target))
         return self.value
 
 
@@ -144,6 +154,7 @@ class GateEnv(gym.Wrapper):
         self._proposal: tuple[np.ndarray, float] | None = None  # the low level's answer for self._obs
         self._phi = 0.0
         self._ep_grasps = 0
+        self._ep_low_grasps = 0  # states of the episode in which the low level itself would grasp
         self._ep_steps = 0
         self.sources = {"llm": 0, "policy": 0}
 
@@ -163,7 +174,7 @@ class GateEnv(gym.Wrapper):
     def reset(self, **kwargs):
         obs, info = self.env.reset(**kwargs)
         self._phi = progress_potential(info["abstraction"], self.cfg.clearance)
-        self._ep_grasps = self._ep_steps = 0
+        self._ep_grasps = self._ep_low_grasps = self._ep_steps = 0
         return self._observe(obs), info
 
     def low_level_action(self, choice: int) -> np.ndarray:
@@ -184,6 +195,7 @@ class GateEnv(gym.Wrapper):
 
     def step(self, choice):
         choice = int(choice)
+        self._ep_low_grasps += int(self._proposal[1] > 0)
         obs, _, terminated, truncated, info = self.env.step(self.low_level_action(choice))
         self.t += 1
         r_task = self.env.unwrapped.cfg.task.success_reward if info["success"] else 0.0
@@ -196,7 +208,8 @@ class GateEnv(gym.Wrapper):
         self._ep_grasps += int(grasp)
         self._ep_steps += 1
         if terminated or truncated:
-            self.dual.update(self._ep_grasps / max(1, self._ep_steps))
+            steps = max(1, self._ep_steps)
+            self.dual.update(self._ep_grasps / steps, self._ep_low_grasps / steps)
         info = {**info, "gate": {"choice": choice, "lambda": lam, "phi": phi_next}}
         return gate_obs, float(reward), terminated, truncated, info
 
