@@ -89,6 +89,16 @@ def gate_runs(store: str, low_levels: dict[int, Path]) -> pd.DataFrame:
     return pd.DataFrame(out)
 
 
+def markdown(t: pd.DataFrame) -> str:
+    """A Markdown table, floats to three decimals (no extra dependency)."""
+    def cell(v) -> str:
+        return f"{v:.3f}" if isinstance(v, float) else str(v)
+
+    lines = ["| " + " | ".join(t.columns) + " |", "|" + "---|" * len(t.columns)]
+    lines += ["| " + " | ".join(cell(v) for v in row) + " |" for row in t.itertuples(index=False)]
+    return "\n".join(lines)
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--store", required=True, help="the MLflow store holding the gate runs")
@@ -111,8 +121,9 @@ def main() -> None:
     cols = ["variant", "seed", "low_level", "low_success", "gate_success", "gate_minus_low", "gate_min_eval",
             "low_grasp_rate", "gate_grasp_rate", "gate_pushes", "gate_grasps", "run_id"]
     table[cols].to_csv(args.out / "gate_vs_low_level.csv", index=False)
-    (args.out / "gate_vs_low_level.md").write_text(table[cols[:-1]].to_markdown(index=False, floatfmt=".3f") + "\n")
-    print(table[cols[:-1]].to_markdown(index=False, floatfmt=".3f"))
+    text = markdown(table[cols[:-1]])
+    (args.out / "gate_vs_low_level.md").write_text(text + "\n")
+    print(text)
 
 
 if __name__ == "__main__":

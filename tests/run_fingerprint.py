@@ -32,7 +32,8 @@ SHAPES = {
     "guided_sac": ["experiment=heuristic_sac_shaping", "guidance.t_guide=100"],
     "sac_then_gate": [*GATE, "guidance.t_guide=100"],
     "gate_over_a_given_low_level": [*GATE, "guidance=off", "gate.low_level={low_level}"],
-    "gate_with_mode_prior": [*(o for o in GATE if o != "gate=ppo_uniform"), "guidance.t_guide=100"],  # gate=ppo, added later
+    # gate=ppo (the mode prior and the relative dual target), added at 19594ca+
+    "gate_with_mode_prior": [*(o for o in GATE if o != "gate=ppo_uniform"), "guidance.t_guide=100"],
 }
 TIMING = ("perf/", "time/fps", "time/time_elapsed")  # wall-clock figures differ between any two runs
 

@@ -1,0 +1,19 @@
+#!/bin/bash
+# Calibration (no LLM) at 19594ca: the relative dual target with the mode prior (gate=ppo) and with the
+# uniform start (gate=ppo gate.mode_prior=null), seeds 0-2; same protocol as run.sh / run2.sh.
+cd /work/gatecal2
+run() {  # $1 seed, $2 low-level stem, rest: overrides
+  s=$1; low=$2; shift 2
+  PYTHONPATH=src /work/venv-exp8/bin/python -m prompted_explore.train -m experiment=llm_sac_ppo_gate guidance=off \
+    seed=$s gate.low_level=/work/gatecal_store/low/${low}_seed$s.zip budget=paper budget.total_steps=9000 \
+    "run_name=${low}_low__\${method}__\${gate.name}__p\${gate.mode_prior}__t\${gate.target_grasp_rate}__seed\${seed}" \
+    logger.tracking_uri=sqlite:////work/gatecal_store/mlflow.db logger.progress_bar=false logger.gif=false \
+    hydra.sweep.dir=/work/gatecal_store/runs2 resume=auto budget.eval_early_every=0 "$@"
+}
+date -u
+case "$1" in
+  prior) for s in 1 2; do run $s sac_shaping gate=ppo; done ;;
+  uniform) for s in 0 1 2; do run $s sac_shaping gate=ppo gate.mode_prior=null; done ;;
+  llm) shift; for s in 0 1 2; do run $s llm_sac_shaping gate=ppo "$@"; done ;;
+esac
+date -u
