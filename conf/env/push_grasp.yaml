@@ -14,6 +14,7 @@ sampler:
 motion:
   guard_force: 8.0          # N: guarded descents stop above this contact force
   settle_max_steps: 60
+  blocked_grasp: close      # close | abort: what a grasp does when its guarded descent lands on a block (envs/primitives.py)
 action:                   # envs/action_frame.py: where an action's positions are measured from
   frame: target             # world | target (grasp/push positions as offsets from the target block)
   grasp_radius: 0.04        # m: reach of the grasp-centre offsets (target frame)

@@ -18,6 +18,7 @@ from prompted_explore.envs.geometry import rect_corners, rects_overlap, wrap_hal
 from prompted_explore.envs.primitive_schema import Primitive
 from prompted_explore.envs.robot import GRIPPER_LINKS, KukaWsg50
 
+BLOCKED_GRASP = ("close", "abort")
 PUSHER_HALF = (0.045, 0.018)  # closed fingers' footprint (half extents along / across the jaw axis)
 
 
@@ -36,6 +37,15 @@ class MotionConfig:
     release_steps: int = 12
     settle_max_steps: int = 60
     settle_speed: float = 0.02  # m/s: below it the scene counts as settled
+    # What a grasp does when its guarded descent stops on a block above the grasp height: ``close``
+    # the jaw there anyway and lift (the first setting: the fingers then drag the blocks they rest on,
+    # so repeated grasps clear a pocket without a push), or ``abort`` — lift the open jaw and leave
+    # the scene as it was, as a guarded controller does and as a blocked push already does.
+    blocked_grasp: str = "close"
+
+    def __post_init__(self) -> None:
+        if self.blocked_grasp not in BLOCKED_GRASP:
+            raise ValueError(f"motion.blocked_grasp must be one of {BLOCKED_GRASP}, got {self.blocked_grasp!r}")
 
 
 @dataclass
@@ -45,6 +55,7 @@ class PrimitiveOutcome:
     primitive: str
     descent_blocked: bool = False  # the guarded descent stopped on contact above its target height
     grasp_attempted: bool = False
+    grasp_aborted: bool = False  # motion.blocked_grasp=abort: the jaw never closed (descent blocked)
     held: bool = False  # after lifting, both fingers touch the target
     held_other: int | None = None  # index of a non-target block that was lifted instead
     target_lift: float = 0.0  # height of the target's lowest point above the table after lifting (m)
@@ -57,6 +68,7 @@ class PrimitiveOutcome:
             "primitive": self.primitive,
             "descent_blocked": self.descent_blocked,
             "grasp_attempted": self.grasp_attempted,
+            "grasp_aborted": self.grasp_aborted,
             "held": self.held,
             "held_other": self.held_other,
             "target_lift": round(self.target_lift, 4),
@@ -153,6 +165,11 @@ class PrimitiveExecutor:
         if z_pre > z:
             reached, _ = r.move_tool(np.array([x, y, z]), c.descend_speed, guard_force=c.guard_force)
             out.descent_blocked = not reached and r.tool_pose()[0][2] > z + 0.005
+        if out.descent_blocked and c.blocked_grasp == "abort":
+            out.grasp_aborted = True
+            r.move_tool(r.tool_pose()[0] + np.array([0.0, 0.0, 0.04]), c.lift_speed)
+            self.settle(bodies)
+            return out
         r.actuate_fingers(r.cfg.finger_closed, c.close_steps)
         top = r.tool_pose()[0][2]
         r.move_tool(np.array([x, y, min(top + c.lift_height, 0.25)]), c.lift_speed)
