@@ -2,13 +2,13 @@
 # python -m prompted_explore.train -m sweep=calibration hydra/launcher=joblib hydra.launcher.n_jobs=2
 # The learnability calibration (docs/calibration.md): no-LLM variants x 2 seeds at budget=calib, one
 # parent MLflow run, in their own store (outputs/calibration/mlflow.db) so Table I never sees them.
-# Narrow it with hydra.sweeper.params.calib=c5_shaping,c6_sparse (and seed=...) on the command line.
+# Narrow it with calib=c5_shaping,c6_sparse (and seed=...) on the command line.
 defaults:
   - override /budget: calib
 hydra:
   sweeper:
     params:
-      calib: c0_v0,c1_ent,c2_scale,c3_frame,c4_frame_scale,c5_shaping,c6_sparse,c7_auto,c8_relobs,c9_aim,c10_notax,c11_light,c12_gamma09,c13_utd2,c14_starts2000,c15_sparse_g09,c16_heuristic
+      calib: c0_v0,c1_ent,c2_scale,c3_frame,c4_frame_scale,c5_shaping,c6_sparse,c7_auto,c8_relobs,c9_aim,c10_notax,c11_light,c12_gamma09,c13_utd2,c14_starts2000,c15_sparse_g09,c16_heuristic,c17_noscale,c18_abort,c19_abort_sparse,c20_abort_heuristic
       seed: 0,1
 logger:
   tracking_uri: sqlite:///${paths.root}/outputs/calibration/mlflow.db
