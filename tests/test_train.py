@@ -42,7 +42,7 @@ def test_every_experiment_composes(experiment):
     "override",
     ["shaping=none", "guidance=off", "proposer=heuristic", "proposer=random", "proposer=gpt4o_mini",
      "proposer=openai_compatible", "proposer=embedded_json_schema", "budget=paper", "gate=ppo", "algo=ppo_gate",
-     "sweep=t_guide_seeds", "sweep=method_seeds", "sweep=calibration", "env=push_grasp_world", "shaping=push_first_v0"],
+     "sweep=t_guide_seeds", "sweep=method_seeds", "sweep=calibration", "env=push_grasp_world", "env=push_grasp_close", "shaping=push_first_v0"],
 )
 def test_every_group_option_composes(override):
     assert _compose([override]) is not None
@@ -392,12 +392,17 @@ def test_a_failing_sweep_job_is_recorded_and_the_others_finish(tmp_path):
 
 def test_hard_variant_options_restore_the_first_setting():
     """env=push_grasp_world shaping=push_first_v0 algo.ent_coef=auto algo.gamma=0.95 is the setting
-    of experiments/results/paper_world_v0/; the defaults are the calibrated ones (docs/calibration.md)."""
+    of experiments/results/paper_world_v0/, env=push_grasp_close that of paper_close_0a6226a/; the
+    defaults are the calibrated ones (docs/calibration.md)."""
     hard = _compose(["experiment=sac_shaping", "env=push_grasp_world", "shaping=push_first_v0"])
     assert (hard.env.action.frame, hard.env.observation.scaling) == ("world", "none")
     assert (hard.shaping.lambda_0, hard.shaping.n_push, hard.shaping.kappa_tax) == (0.2, 2, 0.1)
+    assert hard.env.motion.blocked_grasp == "close"
+    close = _compose(["experiment=sac_shaping", "env=push_grasp_close"])  # experiments/results/paper_close_0a6226a/
+    assert (close.env.action.frame, close.env.motion.blocked_grasp) == ("target", "close")
     default = _compose(["experiment=sac_shaping"])
     assert (default.env.action.frame, default.env.observation.scaling) == ("target", "none")
+    assert default.env.motion.blocked_grasp == "abort"
     assert (default.algo.gamma, str(default.algo.ent_coef), default.shaping.lambda_0) == (0.9, "0.01", 0.02)
 
 

@@ -7,6 +7,7 @@ defaults:
 variant: c0_v0
 run_name: calib_c0_v0__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: world}
   observation: {scaling: none}
 algo:

@@ -7,6 +7,7 @@ defaults:
 variant: c10_notax
 run_name: calib_c10_notax__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: target}
   observation: {scaling: affine}
 algo:

@@ -7,6 +7,7 @@ defaults:
 variant: c11_light
 run_name: calib_c11_light__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: target}
   observation: {scaling: affine}
 algo:

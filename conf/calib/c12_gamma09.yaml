@@ -7,6 +7,7 @@ defaults:
 variant: c12_gamma09
 run_name: calib_c12_gamma09__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: target}
   observation: {scaling: affine}
 algo:

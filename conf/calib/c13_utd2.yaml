@@ -7,6 +7,7 @@ defaults:
 variant: c13_utd2
 run_name: calib_c13_utd2__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: target}
   observation: {scaling: affine}
 algo:

@@ -7,6 +7,7 @@ defaults:
 variant: c14_starts2000
 run_name: calib_c14_starts2000__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: target}
   observation: {scaling: affine}
 algo:

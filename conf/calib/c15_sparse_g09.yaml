@@ -7,6 +7,7 @@ defaults:
 variant: c15_sparse_g09
 run_name: calib_c15_sparse_g09__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: target}
   observation: {scaling: affine}
 algo:

@@ -8,6 +8,7 @@ defaults:
 variant: c16_heuristic
 run_name: calib_c16_heuristic__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: target}
   observation: {scaling: affine}
 algo:

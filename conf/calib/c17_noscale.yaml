@@ -7,6 +7,7 @@ defaults:
 variant: c17_noscale
 run_name: calib_c17_noscale__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: target}
   observation: {scaling: none}
 algo:

@@ -7,6 +7,7 @@ defaults:
 variant: c1_ent
 run_name: calib_c1_ent__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: world}
   observation: {scaling: none}
 algo:

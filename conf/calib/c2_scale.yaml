@@ -7,6 +7,7 @@ defaults:
 variant: c2_scale
 run_name: calib_c2_scale__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: world}
   observation: {scaling: affine}
 algo:

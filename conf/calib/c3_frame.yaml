@@ -7,6 +7,7 @@ defaults:
 variant: c3_frame
 run_name: calib_c3_frame__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: target}
   observation: {scaling: none}
 algo:

@@ -7,6 +7,7 @@ defaults:
 variant: c4_frame_scale
 run_name: calib_c4_frame_scale__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: target}
   observation: {scaling: affine}
 algo:

@@ -7,6 +7,7 @@ defaults:
 variant: c5_shaping
 run_name: calib_c5_shaping__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: target}
   observation: {scaling: affine}
 algo:

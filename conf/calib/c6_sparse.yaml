@@ -7,6 +7,7 @@ defaults:
 variant: c6_sparse
 run_name: calib_c6_sparse__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: target}
   observation: {scaling: affine}
 algo:

@@ -7,6 +7,7 @@ defaults:
 variant: c7_auto
 run_name: calib_c7_auto__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: target}
   observation: {scaling: affine}
 algo:

@@ -7,6 +7,7 @@ defaults:
 variant: c8_relobs
 run_name: calib_c8_relobs__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: target}
   observation: {scaling: affine_target}
 algo:

@@ -7,6 +7,7 @@ defaults:
 variant: c9_aim
 run_name: calib_c9_aim__seed${seed}
 env:
+  motion: {blocked_grasp: close}
   action: {frame: target, push_direction: bearing}
   observation: {scaling: affine_target}
 algo:

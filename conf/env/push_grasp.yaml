@@ -1,5 +1,6 @@
 # PushGrasp-v0 settings (prompted_explore.envs.env.EnvConfig); every key is checked by the env.
-# Action frame and observation scaling as calibrated (docs/calibration.md); the first setting: env=push_grasp_world.
+# Action frame, observation scaling and blocked grasps as calibrated (docs/calibration.md); the first
+# setting: env=push_grasp_world; the calibrated env of 0a6226a (blocked grasps close): env=push_grasp_close.
 # Units: metres, radians, seconds, newtons. Timeouts are simulation steps.
 sim:
   time_step: 0.004166666666666667   # 1/240 s
@@ -14,7 +15,7 @@ sampler:
 motion:
   guard_force: 8.0          # N: guarded descents stop above this contact force
   settle_max_steps: 60
-  blocked_grasp: close      # close | abort: what a grasp does when its guarded descent lands on a block (envs/primitives.py)
+  blocked_grasp: abort      # close | abort: what a grasp does when its guarded descent lands on a block (envs/primitives.py)
 action:                   # envs/action_frame.py: where an action's positions are measured from
   frame: target             # world | target (grasp/push positions as offsets from the target block)
   grasp_radius: 0.04        # m: reach of the grasp-centre offsets (target frame)

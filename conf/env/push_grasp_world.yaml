@@ -8,3 +8,5 @@ action:
   frame: world
 observation:
   scaling: none
+motion:
+  blocked_grasp: close
