@@ -434,3 +434,17 @@ def test_every_job_of_the_window_sweep_has_its_own_folder():
     names = {_compose(["experiment=llm_sac_shaping", "sweep=t_guide_seeds", f"guidance.t_guide={t}", f"seed={s}"]).run_name
              for t in (0, 1000, 2500, 5000, 10000) for s in (0, 1)}
     assert len(names) == 10 and "sac_shaping__tguide0__seed0" in names and "llm_sac_shaping__tguide1000__seed1" in names
+
+
+def test_a_fresh_run_sets_an_earlier_attempts_proposal_records_aside(tmp_path):
+    """A run killed before its first checkpoint leaves proposals.jsonl behind; the fresh run in that
+    folder writes only its own records (the log appends) and keeps the old ones beside it."""
+    run_dir = tmp_path / "run"
+    run_dir.mkdir()
+    stale = '{"reason": "ok", "from": "an earlier attempt"}\n'
+    (run_dir / "proposals.jsonl").write_text(stale)
+    cfg, res = _smoke(tmp_path, ["experiment=heuristic_sac_shaping", "guidance.t_guide=100", "resume=auto"])
+    records = [json.loads(line) for line in (run_dir / "proposals.jsonl").read_text().splitlines()]
+    assert records and not any(r.get("from") == "an earlier attempt" for r in records)
+    assert sum(r["valid"] for r in records) == res["action_sources"]["llm"]  # this run's proposals, each once
+    assert (run_dir / "proposals.jsonl.stale-1").read_text() == stale

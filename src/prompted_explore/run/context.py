@@ -8,6 +8,7 @@ receive one ``RunContext`` instead of a long parameter list.
 
 from __future__ import annotations
 
+import logging
 import os
 from collections.abc import Iterator
 from contextlib import contextmanager
@@ -18,7 +19,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from prompted_explore.agents.callbacks import Monitoring
 from prompted_explore.agents.checkpoint import read_checkpoint, replay_metrics, write_checkpoint
-from prompted_explore.agents.low_level_snapshot import find_snapshot, sac_phase_key
+from prompted_explore.agents.low_level_snapshot import PROPOSALS, find_snapshot, sac_phase_key
 from prompted_explore.agents.run_state import RunState
 from prompted_explore.run.builders import build_env, build_mixer, git_commit
 from prompted_explore.run_identity import VOLATILE, check_resume, config_hash, resume_wanted, write_identity
@@ -34,6 +35,8 @@ from prompted_explore.tracking.mlflow_store import (
     short_http,
 )
 from prompted_explore.tracking.sweep import PARENT_ENV
+
+log = logging.getLogger(__name__)
 
 
 @dataclass
@@ -102,7 +105,23 @@ def _resume_decision(cfg: DictConfig, out: Path) -> RunState | None:
         check_resume(out, cfg)  # the checkpoint continues only under the config that wrote it
     else:
         write_identity(out, cfg)
+        _set_aside_stale_records(out)
     return state
+
+
+def _set_aside_stale_records(out: Path) -> Path | None:
+    """A fresh run in a folder that holds an earlier attempt's proposal records (a run killed before
+    its first checkpoint, or one under another config): the log appends, so those records would open
+    this run's file. Rename them aside (``proposals.jsonl.stale-<n>``), never delete them."""
+    old = out / PROPOSALS
+    if not old.exists():
+        return None
+    n = 1
+    while (aside := out / f"{PROPOSALS}.stale-{n}").exists():
+        n += 1
+    old.rename(aside)
+    log.warning("%s held an earlier attempt's proposal records; kept as %s", old, aside.name)
+    return aside
 
 
 def _record_start(cfg: DictConfig, out: Path, tags: dict) -> None:
