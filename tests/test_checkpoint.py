@@ -104,3 +104,23 @@ def test_the_run_state_reads_back_as_written_and_refuses_what_is_not_one(tmp_pat
         (tmp_path / "checkpoint" / "state.json").write_text(text)
         with pytest.raises(ValueError, match="not a checkpoint of this project"):
             read_checkpoint(tmp_path / "checkpoint")
+
+
+def test_resume_cuts_the_proposal_records_written_after_the_checkpoint_and_keeps_them(tmp_path):
+    """The resumed run proposes the steps after the checkpoint again and its log appends: without the
+    cut those records would be counted twice (valid rate, per-reason counts)."""
+    from prompted_explore.agents.checkpoint import rewind_proposals, write_checkpoint
+    from prompted_explore.agents.run_state import RunState
+
+    log = tmp_path / "proposals.jsonl"
+    before = "".join(json.dumps({"reason": "ok", "i": i}) + "\n" for i in range(3))
+    after = "".join(json.dumps({"reason": "ok", "i": i}) + "\n" for i in range(3, 5))
+    log.write_text(before)
+    write_checkpoint(tmp_path / "checkpoint", RunState(run_id="r", num_timesteps=3))
+    assert rewind_proposals(tmp_path / "checkpoint") is None  # nothing written since
+    log.write_text(before + after)  # the run went on, then was killed
+    tail = rewind_proposals(tmp_path / "checkpoint")
+    assert log.read_text() == before and tail.read_text() == after
+    assert tail.name == "proposals.jsonl.after-checkpoint-1"
+    log.write_text(before + after)
+    assert rewind_proposals(tmp_path / "checkpoint").name == "proposals.jsonl.after-checkpoint-2"  # never overwrites

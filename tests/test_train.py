@@ -316,6 +316,8 @@ def test_resume_after_kill_continues_the_run_without_duplicate_metrics(tmp_path)
         lambda s: s["num_timesteps"] >= 300, total=600, resume="auto")  # what make reproduce-table passes
     assert 300 <= killed.num_timesteps < 600
     assert any(k.startswith("losses/") for k in run.data.metrics)  # SB3's logger reaches MLflow after resume too
+    records = [json.loads(line) for line in (tmp_path / "run" / "proposals.jsonl").read_text().splitlines()]
+    assert sum(r["valid"] for r in records) == run.data.metrics["final/llm_actions"]  # none counted twice
 
 
 def test_resume_after_kill_in_the_gate_phase(tmp_path):

@@ -17,12 +17,14 @@ import torch
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
+from prompted_explore.agents.low_level_snapshot import PROPOSALS
 from prompted_explore.agents.run_state import RunState, atomic_dir, recover_dir
 from prompted_explore.tracking.metric_buffer import BUFFER
 
 STATE = "state.json"
 METRICS = "metrics.json"  # the interval's metrics, replayed on resume if MLflow lacks them
 RNG = "rng.pkl"
+PROPOSAL_BYTES = "proposals.bytes"  # length of the run's proposals.jsonl when the checkpoint was written
 
 
 def rng_state() -> dict:
@@ -72,6 +74,9 @@ def write_checkpoint(directory: Path, state: RunState, model=None, metrics: list
         with (tmp / RNG).open("wb") as f:
             pickle.dump({"rng": rng_state()}, f)
         (tmp / METRICS).write_text(json.dumps(list(metrics or [])))
+        log = directory.parent / PROPOSALS
+        if log.exists():
+            (tmp / PROPOSAL_BYTES).write_text(str(log.stat().st_size))
         (tmp / STATE).write_text(state.to_json())
 
 
@@ -98,6 +103,24 @@ def replay_metrics(directory: Path) -> int:
     if not path.exists():
         return 0
     return BUFFER.write_missing([tuple(m) for m in json.loads(path.read_text())])
+
+
+def rewind_proposals(directory: Path) -> Path | None:
+    """On resume: the proposal records written after the checkpoint are proposed again by the resumed
+    run (same steps, same mixer state), and the log appends — so cut the log back to its length at the
+    checkpoint and keep the cut tail beside it (``proposals.jsonl.after-checkpoint-<n>``), never lose it.
+    Returns the tail's file, or None when there was nothing to cut."""
+    mark, log = Path(directory) / PROPOSAL_BYTES, Path(directory).parent / PROPOSALS
+    if not mark.exists() or not log.exists() or log.stat().st_size <= (size := int(mark.read_text())):
+        return None
+    n = 1
+    while (tail := log.with_name(f"{PROPOSALS}.after-checkpoint-{n}")).exists():
+        n += 1
+    with log.open("rb+") as f:
+        f.seek(size)
+        tail.write_bytes(f.read())
+        f.truncate(size)
+    return tail
 
 
 def restore_model(directory: Path, model_cls, env):

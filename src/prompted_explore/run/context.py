@@ -18,7 +18,7 @@ from pathlib import Path
 from omegaconf import DictConfig, OmegaConf
 
 from prompted_explore.agents.callbacks import Monitoring
-from prompted_explore.agents.checkpoint import read_checkpoint, replay_metrics, write_checkpoint
+from prompted_explore.agents.checkpoint import read_checkpoint, replay_metrics, rewind_proposals, write_checkpoint
 from prompted_explore.agents.low_level_snapshot import PROPOSALS, find_snapshot, sac_phase_key
 from prompted_explore.agents.run_state import RunState
 from prompted_explore.run.builders import build_env, build_mixer, git_commit
@@ -103,6 +103,7 @@ def _resume_decision(cfg: DictConfig, out: Path) -> RunState | None:
         raise FileNotFoundError(f"resume=true but there is no checkpoint in {out / 'checkpoint'}")
     if state is not None:
         check_resume(out, cfg)  # the checkpoint continues only under the config that wrote it
+        rewind_proposals(out / "checkpoint")  # the records after it are proposed again
     else:
         write_identity(out, cfg)
         _set_aside_stale_records(out)
