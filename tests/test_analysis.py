@@ -269,3 +269,28 @@ def test_grasp_bias_table_by_hand(tmp_path):
     assert math.isnan(t.loc["sac_sparse", "push_pct_medium"])  # not logged: not invented
     md = to_markdown(t.reset_index())
     assert "| sac_sparse | 2 | 20.0 ± " in md and "| sac_shaping | 1 | 50.0 | 25.0 | – | 75.0 |" in md
+
+
+def test_table_from_runs_csv_files_equals_the_table_from_their_store(store, tmp_path):
+    """Seeds exported from different stores combine into one table; the same run twice is refused."""
+    import pandas as pd
+
+    from prompted_explore.analysis.table import main as table_main
+    from prompted_explore.analysis.table import runs_from_csv
+
+    runs = load_runs(store)
+    seed = runs["tags.seed"].astype(int)
+    first, second = tmp_path / "a.csv", tmp_path / "b.csv"
+    runs[seed == 0].to_csv(first, index=False)
+    runs[seed != 0].to_csv(second, index=False)
+    cols = ["key", "seeds", "success_pct", "success_ci95", "avg_steps", "success_pct/high"]
+    from_csv = table_one(runs_from_csv([first, second]))[cols]
+    pd.testing.assert_frame_equal(from_csv, table_one(runs)[cols])
+    assert from_csv.set_index("key").loc["llm_sac_shaping", "seeds"] == 3
+    assert table_main(["--runs-csv", str(first), str(second), "--out", str(tmp_path / "out")]) == 0
+    assert "| LLM+SAC + reward shaping | paper | 3 | 90.0 ± 24.8 |" in (tmp_path / "out" / "table1.md").read_text()
+    with pytest.raises(SystemExit, match="llm_sac_shaping seed 0"):
+        runs_from_csv([first, first])
+    runs[["run_id"]].to_csv(tmp_path / "bad.csv", index=False)
+    with pytest.raises(SystemExit, match="lacks tags.method"):
+        runs_from_csv([tmp_path / "bad.csv"])

@@ -5,6 +5,11 @@ never averaged with a paper run). Written as Markdown, CSV and LaTeX.
 
     python -m prompted_explore.analysis.table --tracking-uri sqlite:///outputs/mlflow.db --out experiments/results
     python -m prompted_explore.analysis.table --tracking-uri http://127.0.0.1:5000 --out outputs/results  # a server
+    python -m prompted_explore.analysis.table --runs-csv experiments/results/paper/runs.csv other/runs.csv --out ...
+
+``--runs-csv`` builds the table from the per-run summaries a reproduction exports (``runs.csv``) instead of
+a store: seeds run into different stores (another machine, a store that is gone) combine into one table,
+and the committed files alone are enough to check it. A method and seed present twice is refused.
 """
 
 from __future__ import annotations
@@ -91,6 +96,27 @@ def by_budget(runs: pd.DataFrame) -> list[tuple[str, pd.DataFrame]]:
     return [(b, runs[names == b]) for b in sorted(names.unique())]
 
 
+RUN_KEY = ("tags.method", "tags.seed")
+
+
+def runs_from_csv(paths: list[Path]) -> pd.DataFrame:
+    """The exported per-run summaries of several reproductions as one runs frame (as ``load_runs``)."""
+    frames = []
+    for path in paths:
+        df = pd.read_csv(path)
+        missing = [c for c in (*RUN_KEY, "metrics.final/success_rate") if c not in df]
+        if missing:
+            raise SystemExit(f"{path}: not a runs.csv export, it lacks {', '.join(missing)}")
+        frames.append(df.assign(source=str(path)))
+    runs = pd.concat(frames, ignore_index=True)
+    key = [*RUN_KEY, *([BUDGET] if BUDGET in runs else [])]
+    twice = runs[runs.duplicated(key, keep=False)]
+    if not twice.empty:
+        pairs = sorted({f"{m} seed {s}" for m, s in zip(twice["tags.method"], twice["tags.seed"])})
+        raise SystemExit(f"the same run in more than one file: {', '.join(pairs)} (one file per seed set)")
+    return runs
+
+
 def table_one(runs: pd.DataFrame, methods: dict = TABLE_I) -> pd.DataFrame:
     """One row per method and budget (every method shown, with 0 seeds where it has no run)."""
     ref = {r["method"]: r for r in paper_reference()["table_1"]}
@@ -166,9 +192,12 @@ def main(argv=None) -> int:
     ap.add_argument("--tracking-uri", default=configured_tracking_uri(),
                     help="MLflow store (default: logger.tracking_uri of conf/logger/mlflow.yaml)")
     ap.add_argument("--experiment", default="prompted-explore")
+    ap.add_argument("--runs-csv", type=Path, nargs="+", default=None,
+                    help="build from these exported runs.csv files instead of the store")
     ap.add_argument("--out", type=Path, default=Path("outputs/results"))
     args = ap.parse_args(argv)
-    t = table_one(at_default_window(load_runs(args.tracking_uri, args.experiment)))
+    runs = runs_from_csv(args.runs_csv) if args.runs_csv else load_runs(args.tracking_uri, args.experiment)
+    t = table_one(at_default_window(runs))
     write_table(t, args.out)
     print(to_markdown(t))
     return 0
