@@ -269,6 +269,13 @@ def test_grasp_bias_table_by_hand(tmp_path):
     assert math.isnan(t.loc["sac_sparse", "push_pct_medium"])  # not logged: not invented
     md = to_markdown(t.reset_index())
     assert "| sac_sparse | 2 | 20.0 ± " in md and "| sac_shaping | 1 | 50.0 | 25.0 | – | 75.0 |" in md
+    # the same runs from exported runs.csv files give the same table (the files are the selection)
+    from prompted_explore.analysis.grasp_bias import main as grasp_bias_main
+
+    runs.iloc[:1].to_csv(tmp_path / "a.csv", index=False)
+    runs.iloc[1:].to_csv(tmp_path / "b.csv", index=False)
+    assert grasp_bias_main(["--runs-csv", str(tmp_path / "a.csv"), str(tmp_path / "b.csv"), "--out", str(tmp_path)]) == 0
+    assert (tmp_path / "grasp_bias.md").read_text().strip() == md.strip()
 
 
 def test_table_from_runs_csv_files_equals_the_table_from_their_store(store, tmp_path):

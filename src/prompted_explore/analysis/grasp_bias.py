@@ -11,6 +11,10 @@ suffices.
 
     python -m prompted_explore.analysis.grasp_bias --tracking-uri sqlite:///outputs/mlflow.db \\
         --budget paper [--commit 0a6226a] [--out experiments/results/paper]
+    python -m prompted_explore.analysis.grasp_bias --runs-csv experiments/results/paper/runs.csv other/runs.csv
+
+``--runs-csv`` reads exported ``runs.csv`` files (as ``analysis.table``) instead of a store: the files are
+the selection, so ``--budget`` and ``--commit`` do not apply to them.
 """
 
 from __future__ import annotations
@@ -21,7 +25,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from prompted_explore.analysis.table import load_runs, mean_ci, write_formats
+from prompted_explore.analysis.table import load_runs, mean_ci, runs_from_csv, write_formats
 from prompted_explore.envs.scene import LEVELS
 
 METHODS = ("sac_sparse", "sac_shaping", "llm_sac_sparse", "llm_sac_shaping", "llm_sac_ppo_gate")
@@ -90,13 +94,20 @@ def select_runs(runs: pd.DataFrame, budget: str, commit: str | None) -> pd.DataF
 
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--tracking-uri", required=True)
+    ap.add_argument("--tracking-uri", default=None)
+    ap.add_argument("--runs-csv", type=Path, nargs="+", default=None, help="exported runs.csv files instead of a store")
     ap.add_argument("--experiment", default="prompted-explore")
     ap.add_argument("--budget", default="paper")
     ap.add_argument("--commit", default=None, help="only runs made at this commit (prefix)")
     ap.add_argument("--out", type=Path, default=None, help="write grasp_bias.{md,csv,tex} here")
     args = ap.parse_args(argv)
-    t = grasp_bias_table(select_runs(load_runs(args.tracking_uri, args.experiment), args.budget, args.commit))
+    if args.runs_csv:
+        runs = runs_from_csv(args.runs_csv)
+    elif args.tracking_uri:
+        runs = select_runs(load_runs(args.tracking_uri, args.experiment), args.budget, args.commit)
+    else:
+        ap.error("give --tracking-uri or --runs-csv")
+    t = grasp_bias_table(runs)
     print(to_markdown(t))
     if args.out is not None:
         write_grasp_bias(t, args.out)
