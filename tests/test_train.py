@@ -209,7 +209,7 @@ def test_an_untrained_gate_with_the_mode_prior_follows_the_low_levels_mode(prior
     env_u = GateEnv(PushGraspEnv(max_primitives=3), _ModeLowLevel(), GateConfig())
     env_u.reset(seed=0, options={"occlusion": "low"})
     gate_u = PPO("MlpPolicy", env_u, seed=0, device="cpu", n_steps=8, batch_size=8)
-    probs = gate_u.policy.get_distribution(th.as_tensor(obs[:-1])[None]).distribution.probs
+    probs = gate_u.policy.get_distribution(th.as_tensor(obs[:-1])[None]).distribution.probs.detach()
     assert float(probs.max()) < 0.55
     env.close(), env_u.close()
 
