@@ -75,4 +75,4 @@ def test_every_calibration_variant_composes_and_names_its_run(variant):
     assert cfg.variant == variant and cfg.run_name.startswith(f"calib_{variant}__seed")
     assert cfg.env.action.frame in ("world", "target") and cfg.budget.name == "calib"
     assert cfg.algo.gamma in (0.9, 0.95)  # every variant says which discount it ran with
-    assert (cfg.guidance.t_guide == 0) == (cfg.method in ("sac_shaping", "sac_sparse"))
+    assert (cfg.guidance.t_guide == 0) == (cfg.method in ("sac_shaping", "sac_sparse", "sac_goal_shaping"))

@@ -9,7 +9,13 @@ import pytest
 
 from prompted_explore.envs.action_frame import ActionFrame, ActionFrameConfig, TargetPose
 from prompted_explore.envs.env import PushGraspEnv
-from prompted_explore.envs.observation import OBS_DIM, decode_observation, scale_observation, unscale_observation
+from prompted_explore.envs.observation import (
+    OBS_DIM,
+    SIDES_DIM,
+    decode_observation,
+    scale_observation,
+    unscale_observation,
+)
 from prompted_explore.envs.primitive_schema import GRASP, Primitive
 from prompted_explore.evaluation.policies import heuristic_policy
 from prompted_explore.guidance.heuristic import heuristic_primitive
@@ -157,3 +163,115 @@ def test_scene_cli_evaluates_in_the_given_env(tmp_path, capsys):
     broken.write_text("defaults: [push_grasp]\naction: {frame: world}\n")
     with pytest.raises(ValueError, match="not an env config"):
         main(["--scenes", scenes, "--policy", "heuristic", "--env-config", str(broken)])
+
+
+SIDES = {**CALIBRATED, "observation": {"scaling": "none", "sides": True}, "motion": {"blocked_grasp": "abort"}}
+
+
+@pytest.fixture(scope="module")
+def senv():
+    e = PushGraspEnv(config=SIDES)
+    yield e
+    e.close()
+
+
+def test_side_rows_are_the_abstractions_sides_and_follow_a_clearing_push(senv):
+    """observation.sides appends what the abstraction tells the LLM: gaps / 0.2 m and blocked flags per
+    side, normals in the world. The base layout is unchanged, and after the heuristic's clearing push the
+    rows report the side the push freed."""
+    base = PushGraspEnv(config={**CALIBRATED, "motion": {"blocked_grasp": "abort"}})
+    freed = 0
+    for i in range(10):
+        obs, info = senv.reset(seed=1000 + i, options={"occlusion": "high"})
+        ref, _ = base.reset(seed=1000 + i, options={"occlusion": "high"})
+        assert obs.shape == (OBS_DIM + SIDES_DIM,) and senv.observation_space.contains(obs)
+        assert np.array_equal(obs[:OBS_DIM], ref)
+        sides = decode_observation(obs)["sides"]
+        for got, want in zip(sides, info["abstraction"]["target"]["sides"]):
+            assert got["blocked"] == want["blocked"] and got["gap"] == pytest.approx(want["gap"], abs=1e-3)
+            assert math.remainder(got["normal_yaw"] - want["normal_yaw"], 2 * math.pi) == pytest.approx(0, abs=1e-3)
+        assert sum(s["blocked"] for s in sides) >= 3  # a high pocket: at most one side free
+        obs, _, term, _, info = senv.step(senv.encode_primitive(heuristic_primitive(info["abstraction"])))
+        if not term and info["abstraction"]["target"]["free_grasp_yaws"]:
+            axes = decode_observation(obs)["sides"]
+            freed += any(not axes[a]["blocked"] and not axes[a + 2]["blocked"] for a in (0, 1))
+    base.close()
+    assert freed >= 5  # the rows track the scene: a freed closing axis shows in them
+    obs, _ = senv.reset(seed=3, options={"occlusion": "low"})
+    assert not any(s["blocked"] for s in decode_observation(obs)["sides"])
+
+
+def test_sides_keep_the_physical_checks_and_determinism(senv):
+    ok = fails = 0
+    for i in range(N):
+        senv.reset(seed=3000 + i, options={"occlusion": "low"})
+        ok += senv.step(_centred_grasp())[4]["success"]
+        senv.reset(seed=1000 + i, options={"occlusion": "high"})
+        fails += not senv.step(_centred_grasp())[4]["success"]
+    assert ok / N >= 0.9 and fails / N >= 0.9
+    actions = np.random.default_rng(5).uniform(-1, 1, (4, 9))
+    runs = []
+    for _ in range(2):
+        env = PushGraspEnv(config=SIDES)
+        seq = [env.reset(seed=11)[0]] + [env.step(a)[0] for a in actions]
+        runs.append(np.stack(seq))
+        env.close()
+    assert np.array_equal(runs[0], runs[1])
+    with pytest.raises(ValueError, match="shape"):
+        decode_observation(np.zeros(OBS_DIM + 3))
+
+
+def test_polar_push_frame_round_trip_and_conventions():
+    """push_start=polar: head 0 starts on the target's own +x side, the distance head spans polar_distance,
+    direction head 0 aims at the target's centre; the mapping inverts; contradictory settings are refused."""
+    frame = ActionFrame(ActionFrameConfig(frame="target", push_start="polar"))
+    pose = TargetPose(0.66, -0.05, 0.3)
+    rng = np.random.default_rng(1)
+    inverted = 0
+    for _ in range(200):
+        a = rng.uniform(-0.99, 0.99, 9).astype(np.float32)
+        a[0] = -1.0
+        prim = frame.to_primitive(a, pose)
+        theta, d = 0.3 + a[5] * math.pi, 0.05 + (a[6] + 1) / 2 * 0.10
+        if (prim.params["x"], prim.params["y"]) != pytest.approx((0.66 + d * math.cos(theta), -0.05 + d * math.sin(theta))):
+            continue  # the start left the workspace and was clipped into it, as in every frame
+        inverted += 1
+        assert np.allclose(frame.to_action(prim, pose)[5:9], a[5:9], atol=1e-4)
+    assert inverted >= 150
+    head = np.array([-1, 0, 0, 0, 0, 0.0, 0.0, 0.0, 0.0], dtype=np.float32)  # +x side, 10 cm, aimed, mid length
+    push = frame.to_primitive(head, pose)
+    assert (push.params["x"], push.params["y"]) == pytest.approx((0.66 + 0.1 * math.cos(0.3), -0.05 + 0.1 * math.sin(0.3)))
+    assert math.remainder(push.params["direction"] - (0.3 + math.pi), 2 * math.pi) == pytest.approx(0.0, abs=1e-6)
+    head[7] = 1.0  # the edge of the deviation band: 30 degrees off the bearing
+    off = frame.to_primitive(head, pose)
+    assert math.remainder(off.params["direction"] - (0.3 + math.pi), 2 * math.pi) == pytest.approx(math.pi / 6, abs=1e-6)
+    sideways = Primitive("push", {"x": push.params["x"], "y": push.params["y"], "direction": 0.3 + math.pi / 2, "length": 0.05})
+    assert frame.to_action(sideways, pose)[7] == pytest.approx(-1.0)  # beyond the band: projected onto its edge
+    with pytest.raises(ValueError, match="push_start"):
+        ActionFrameConfig(frame="target", push_start="spiral")
+    with pytest.raises(ValueError, match="push_direction"):
+        ActionFrameConfig(frame="target", push_start="polar", push_direction="bearing")
+    with pytest.raises(ValueError, match="polar_distance"):
+        ActionFrameConfig(frame="target", push_start="polar", polar_distance=(0.1, 0.05))
+
+
+def test_polar_frame_keeps_the_physical_checks():
+    """In the polar frame: an offset-0 grasp in a low scene holds, a direct grasp in a high pocket fails,
+    and the heuristic's push-then-grasp, projected onto the frame, still clears most high pockets."""
+    env = PushGraspEnv(config={**CALIBRATED, "action": {"frame": "target", "push_start": "polar"},
+                               "motion": {"blocked_grasp": "abort"}})
+    ok = fails = wins = 0
+    for i in range(N):
+        env.reset(seed=3000 + i, options={"occlusion": "low"})
+        ok += env.step(_centred_grasp())[4]["success"]
+        env.reset(seed=1000 + i, options={"occlusion": "high"})
+        fails += not env.step(_centred_grasp())[4]["success"]
+    for i in range(10):
+        _, info = env.reset(seed=2000 + i, options={"occlusion": "high"})
+        for _ in range(3):
+            _, _, term, trunc, info = env.step(env.encode_primitive(heuristic_primitive(info["abstraction"])))
+            if term or trunc:
+                break
+        wins += info["success"]
+    env.close()
+    assert ok / N >= 0.9 and fails / N >= 0.9 and wins >= 6

@@ -51,3 +51,40 @@ def test_wrapper_counts_per_episode_and_resets():
 def test_bad_config_is_rejected():
     with pytest.raises(ValueError):
         PushFirstConfig(tau_cut=0)
+
+
+def test_unblocking_bonus_is_paid_only_for_a_push_that_frees_a_closing_axis():
+    """push_bonus=unblocking (the goal-conditioned extension): the same w_push, but only for a push that
+    leaves an ungraspable target graspable; Eq. (1)'s early bonus pays any push."""
+    goal = PushFirstConfig(lambda_0=0.2, tau_cut=3, n_push=1, push_bonus="unblocking")
+    common = dict(r_task=0.0, is_push=True, tau=0, cnt_push=0, cnt_grasp=0, blocks_left_workspace=0)
+    assert shaped_reward(goal, **common, unblocked=True)[1]["push_bonus"] == pytest.approx(0.2)
+    assert shaped_reward(goal, **common, unblocked=False)[1]["push_bonus"] == 0.0
+    assert shaped_reward(goal, **{**common, "cnt_push": 1}, unblocked=True)[1]["push_bonus"] == 0.0
+    assert shaped_reward(PushFirstConfig(lambda_0=0.2), **common)[1]["push_bonus"] == pytest.approx(0.2)
+    with pytest.raises(ValueError, match="push_bonus"):
+        PushFirstConfig(push_bonus="always")
+
+
+def test_unblocking_bonus_in_the_env_follows_the_scene():
+    """In high pockets the heuristic's clearing push earns the bonus when it frees an axis, and only
+    then; in a low scene, where the target is graspable already, no push earns it."""
+    from prompted_explore.guidance.heuristic import heuristic_primitive
+
+    goal = PushFirstConfig(lambda_0=0.2, tau_cut=3, n_push=1, push_bonus="unblocking")
+    env = PushFirstShaping(PushGraspEnv(motion={"blocked_grasp": "abort"}), goal)
+    paid = freed = 0
+    for i in range(8):
+        _, info = env.reset(seed=1000 + i, options={"occlusion": "high"})
+        assert not info["abstraction"]["target"]["free_grasp_yaws"]
+        _, _, _, _, info = env.step(primitive_to_action(heuristic_primitive(info["abstraction"])))
+        target = info["abstraction"]["target"]
+        now_free = bool(target and target["free_grasp_yaws"])
+        freed += now_free
+        paid += info["shaping"]["push_bonus"] > 0
+        assert (info["shaping"]["push_bonus"] > 0) == now_free
+    assert freed >= 4 and paid == freed
+    air_push = primitive_to_action(Primitive("push", {"x": 0.55, "y": -0.2, "direction": 3.0, "length": 0.02}))
+    env.reset(seed=3, options={"occlusion": "low"})
+    assert env.step(air_push)[4]["shaping"]["push_bonus"] == 0.0
+    env.close()

@@ -8,7 +8,7 @@ variant: c0_v0
 run_name: calib_c0_v0__seed${seed}
 env:
   motion: {blocked_grasp: close}
-  action: {frame: world}
+  action: {push_start: offset, frame: world}
   observation: {scaling: none}
 algo:
   ent_coef: "auto"

@@ -8,7 +8,7 @@ variant: c11_light
 run_name: calib_c11_light__seed${seed}
 env:
   motion: {blocked_grasp: close}
-  action: {frame: target}
+  action: {push_start: offset, frame: target}
   observation: {scaling: affine}
 algo:
   ent_coef: "0.01"

@@ -8,7 +8,7 @@ variant: c12_gamma09
 run_name: calib_c12_gamma09__seed${seed}
 env:
   motion: {blocked_grasp: close}
-  action: {frame: target}
+  action: {push_start: offset, frame: target}
   observation: {scaling: affine}
 algo:
   ent_coef: "0.01"

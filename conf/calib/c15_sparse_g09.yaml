@@ -8,7 +8,7 @@ variant: c15_sparse_g09
 run_name: calib_c15_sparse_g09__seed${seed}
 env:
   motion: {blocked_grasp: close}
-  action: {frame: target}
+  action: {push_start: offset, frame: target}
   observation: {scaling: affine}
 algo:
   ent_coef: "0.01"

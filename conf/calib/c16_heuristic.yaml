@@ -9,7 +9,7 @@ variant: c16_heuristic
 run_name: calib_c16_heuristic__seed${seed}
 env:
   motion: {blocked_grasp: close}
-  action: {frame: target}
+  action: {push_start: offset, frame: target}
   observation: {scaling: affine}
 algo:
   ent_coef: "0.01"

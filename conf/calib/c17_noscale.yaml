@@ -8,7 +8,7 @@ variant: c17_noscale
 run_name: calib_c17_noscale__seed${seed}
 env:
   motion: {blocked_grasp: close}
-  action: {frame: target}
+  action: {push_start: offset, frame: target}
   observation: {scaling: none}
 algo:
   ent_coef: "0.01"

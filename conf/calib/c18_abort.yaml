@@ -9,7 +9,7 @@ defaults:
 variant: c18_abort
 run_name: calib_c18_abort__seed${seed}
 env:
-  action: {frame: target}
+  action: {push_start: offset, frame: target}
   observation: {scaling: none}
   motion: {blocked_grasp: abort}
 algo:

@@ -7,7 +7,7 @@ defaults:
 variant: c19_abort_sparse
 run_name: calib_c19_abort_sparse__seed${seed}
 env:
-  action: {frame: target}
+  action: {push_start: offset, frame: target}
   observation: {scaling: none}
   motion: {blocked_grasp: abort}
 algo:

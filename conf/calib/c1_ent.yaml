@@ -8,7 +8,7 @@ variant: c1_ent
 run_name: calib_c1_ent__seed${seed}
 env:
   motion: {blocked_grasp: close}
-  action: {frame: world}
+  action: {push_start: offset, frame: world}
   observation: {scaling: none}
 algo:
   ent_coef: "0.01"

@@ -9,7 +9,7 @@ defaults:
 variant: c20_abort_heuristic
 run_name: calib_c20_abort_heuristic__seed${seed}
 env:
-  action: {frame: target}
+  action: {push_start: offset, frame: target}
   observation: {scaling: none}
   motion: {blocked_grasp: abort}
 algo:

@@ -8,7 +8,7 @@ defaults:
 variant: c21_abort_bearing
 run_name: calib_c21_abort_bearing__seed${seed}
 env:
-  action: {frame: target, push_direction: bearing}
+  action: {push_start: offset, frame: target, push_direction: bearing}
   observation: {scaling: none}
   motion: {blocked_grasp: abort}
 algo:

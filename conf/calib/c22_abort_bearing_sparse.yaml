@@ -7,7 +7,7 @@ defaults:
 variant: c22_abort_bearing_sparse
 run_name: calib_c22_abort_bearing_sparse__seed${seed}
 env:
-  action: {frame: target, push_direction: bearing}
+  action: {push_start: offset, frame: target, push_direction: bearing}
   observation: {scaling: none}
   motion: {blocked_grasp: abort}
 algo:

@@ -7,7 +7,7 @@ defaults:
 variant: c23_abort_bonus05
 run_name: calib_c23_abort_bonus05__seed${seed}
 env:
-  action: {frame: target}
+  action: {push_start: offset, frame: target}
   observation: {scaling: none}
   motion: {blocked_grasp: abort}
 algo:

@@ -7,7 +7,7 @@ defaults:
 variant: c24_abort_relobs
 run_name: calib_c24_abort_relobs__seed${seed}
 env:
-  action: {frame: target}
+  action: {push_start: offset, frame: target}
   observation: {scaling: affine_target}
   motion: {blocked_grasp: abort}
 algo:

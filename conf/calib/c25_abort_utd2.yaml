@@ -7,7 +7,7 @@ defaults:
 variant: c25_abort_utd2
 run_name: calib_c25_abort_utd2__seed${seed}
 env:
-  action: {frame: target}
+  action: {push_start: offset, frame: target}
   observation: {scaling: none}
   motion: {blocked_grasp: abort}
 algo:

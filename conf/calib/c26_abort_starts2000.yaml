@@ -7,7 +7,7 @@ defaults:
 variant: c26_abort_starts2000
 run_name: calib_c26_abort_starts2000__seed${seed}
 env:
-  action: {frame: target}
+  action: {push_start: offset, frame: target}
   observation: {scaling: none}
   motion: {blocked_grasp: abort}
 algo:

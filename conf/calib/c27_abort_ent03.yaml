@@ -7,7 +7,7 @@ defaults:
 variant: c27_abort_ent03
 run_name: calib_c27_abort_ent03__seed${seed}
 env:
-  action: {frame: target}
+  action: {push_start: offset, frame: target}
   observation: {scaling: none}
   motion: {blocked_grasp: abort}
 algo:

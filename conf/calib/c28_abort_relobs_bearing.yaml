@@ -7,7 +7,7 @@ defaults:
 variant: c28_abort_relobs_bearing
 run_name: calib_c28_abort_relobs_bearing__seed${seed}
 env:
-  action: {frame: target, push_direction: bearing}
+  action: {push_start: offset, frame: target, push_direction: bearing}
   observation: {scaling: affine_target}
   motion: {blocked_grasp: abort}
 algo:

@@ -8,7 +8,7 @@ variant: c2_scale
 run_name: calib_c2_scale__seed${seed}
 env:
   motion: {blocked_grasp: close}
-  action: {frame: world}
+  action: {push_start: offset, frame: world}
   observation: {scaling: affine}
 algo:
   ent_coef: "0.01"

@@ -8,7 +8,7 @@ variant: c3_frame
 run_name: calib_c3_frame__seed${seed}
 env:
   motion: {blocked_grasp: close}
-  action: {frame: target}
+  action: {push_start: offset, frame: target}
   observation: {scaling: none}
 algo:
   ent_coef: "0.01"

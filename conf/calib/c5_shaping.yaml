@@ -8,7 +8,7 @@ variant: c5_shaping
 run_name: calib_c5_shaping__seed${seed}
 env:
   motion: {blocked_grasp: close}
-  action: {frame: target}
+  action: {push_start: offset, frame: target}
   observation: {scaling: affine}
 algo:
   ent_coef: "0.01"

@@ -8,7 +8,7 @@ variant: c7_auto
 run_name: calib_c7_auto__seed${seed}
 env:
   motion: {blocked_grasp: close}
-  action: {frame: target}
+  action: {push_start: offset, frame: target}
   observation: {scaling: affine}
 algo:
   ent_coef: "auto"

@@ -8,7 +8,7 @@ variant: c8_relobs
 run_name: calib_c8_relobs__seed${seed}
 env:
   motion: {blocked_grasp: close}
-  action: {frame: target}
+  action: {push_start: offset, frame: target}
   observation: {scaling: affine_target}
 algo:
   ent_coef: "0.01"

@@ -8,7 +8,7 @@ variant: c9_aim
 run_name: calib_c9_aim__seed${seed}
 env:
   motion: {blocked_grasp: close}
-  action: {frame: target, push_direction: bearing}
+  action: {push_start: offset, frame: target, push_direction: bearing}
   observation: {scaling: affine_target}
 algo:
   ent_coef: "0.01"

@@ -1,5 +1,5 @@
 # PushGrasp-v0 settings (prompted_explore.envs.env.EnvConfig); every key is checked by the env.
-# Action frame, observation scaling and blocked grasps as calibrated (docs/calibration.md); the first
+# Action frame, push parameterisation, observation scaling and blocked grasps as calibrated (docs/calibration.md); the first
 # setting: env=push_grasp_world; the calibrated env of 0a6226a (blocked grasps close): env=push_grasp_close.
 # Units: metres, radians, seconds, newtons. Timeouts are simulation steps.
 sim:
@@ -21,6 +21,10 @@ action:                   # envs/action_frame.py: where an action's positions ar
   grasp_radius: 0.04        # m: reach of the grasp-centre offsets (target frame)
   push_radius: 0.12         # m: reach of the push-start offsets (target frame)
   push_direction: world     # world | bearing (target frame: deviation from the bearing to the target)
+  push_start: polar         # offset | polar (target frame: push start at an angle and distance around the target; c31)
+  polar_distance: [0.05, 0.15]  # m: push-start distance range (polar)
+  polar_deviation: 0.5236   # rad: +- direction band around the bearing to the target (polar)
 observation:
   scaling: none             # none (metres) | affine (fixed map to ~[-1, 1]) | affine_target (envs/observation.py)
+  sides: false              # append the target's side gaps and blocked flags (the abstraction's summary)
 scene_files: []             # files/directories of scene files to draw episodes from instead of sampling

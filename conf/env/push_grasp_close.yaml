@@ -4,5 +4,7 @@
 defaults:
   - push_grasp
   - _self_
+action:
+  push_start: offset   # pushes as x, y offsets from the target, as at 0a6226a
 motion:
   blocked_grasp: close

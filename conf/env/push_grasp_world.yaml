@@ -6,6 +6,7 @@ defaults:
   - _self_
 action:
   frame: world
+  push_start: offset
 observation:
   scaling: none
 motion:

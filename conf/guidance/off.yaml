@@ -3,5 +3,5 @@
 defaults:
   - window
   - _self_
-name: off
+name: "off"
 t_guide: 0

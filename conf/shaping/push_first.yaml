@@ -17,3 +17,4 @@ lambda_time: 0.002 # per-step time penalty ...
 eta: 1.0           # ... growing with tau / T_max
 t_max: ${env.task.max_primitives}
 w_ws: 0.1          # weight of phi_ws (blocks that left the workspace)
+push_bonus: early  # every push earns the bonus while it lasts (Eq. (1) as printed)

@@ -19,7 +19,7 @@ class ShapingConf:
     """Types only: the values live in conf/shaping/push_first.yaml (defaults of shaping.PushFirstConfig
     are for library use); absent with shaping=none."""
 
-    name: str = MISSING  # none | push_first
+    name: str = MISSING  # none | push_first | push_first_v0 | push_goal
     enabled: bool = False
     lambda_0: float = MISSING
     tau_cut: float = MISSING
@@ -32,6 +32,7 @@ class ShapingConf:
     eta: float = MISSING
     t_max: int = MISSING
     w_ws: float = MISSING
+    push_bonus: str = MISSING  # early (Eq. (1)) | unblocking (shaping/push_first.py)
 
 
 @dataclass

@@ -63,13 +63,14 @@ def composed_method(cfg: DictConfig) -> str:
     """The method name that the composed groups spell: [llm_|heuristic_|random_]sac_(shaping|sparse|ppo_gate).
 
     Guided means a window of more than zero steps; the gate names the method whatever the shaping of
-    its SAC phase; push_first and push_first_v0 are both Eq. (1), i.e. ``shaping``."""
+    its SAC phase; push_first and push_first_v0 are both Eq. (1), i.e. ``shaping``; push_goal (the
+    goal-conditioned extension) is ``goal_shaping``, so it never mixes into Table I's Eq. (1) rows."""
     guided = cfg.guidance.name != "off" and int(cfg.guidance.t_guide) > 0
     prefix = PROPOSER_PREFIX.get(str(cfg.proposer.get("kind")), "llm_") if guided else ""
     if cfg.gate.enabled:
         mode = "ppo_gate"
     else:
-        mode = "sparse" if cfg.shaping.name == "none" else "shaping"
+        mode = {"none": "sparse", "push_goal": "goal_shaping"}.get(str(cfg.shaping.name), "shaping")
     return f"{prefix}sac_{mode}"
 
 

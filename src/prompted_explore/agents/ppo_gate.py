@@ -35,9 +35,8 @@ the paper's categorical pi(c|s); ``mode_prior = None`` is the uniform start of t
 
 from __future__ import annotations
 
-from dataclasses import dataclass
-
 import math
+from dataclasses import dataclass
 
 import gymnasium as gym
 import numpy as np

@@ -18,6 +18,16 @@ from: ``world`` (the world angle, as in the world frame) or ``bearing`` (the dev
 the bearing of the push start towards the target's centre). With ``bearing`` a head at 0 pushes
 straight at the target — a push through a neighbour towards the target, which is how a pocket is
 cleared (the heuristic's clearing push has deviation 0) — while every direction stays reachable. A resulting position outside the schema's range is clipped into it, as in the world frame.
+
+``push_start: polar`` (target frame only) places the push around the target instead: angle theta =
+target yaw + head * pi (head 0 starts on the target's own +x side, so the per-side rows of
+``observation.sides`` name the same sides), distance d from the target's centre over ``polar_distance``,
+direction = the bearing back to the target's centre + head * ``polar_deviation``, length as before. A
+uniformly random push head clears a closing axis of a high pocket in 4.2 % of tries (25 of 600) against
+1.2 % (7 of 600) with offsets and a world direction (``experiments/diagnostics/push_reach.py``): the clearing push —
+start behind the neighbour on the side opposite a free one, aimed at the target — is a small patch of
+the offset frame's box and a larger share of the polar one. Pushes beyond the deviation band are out of reach: a proposal's push is
+projected onto it (clipped), as an offset beyond ``push_radius`` is.
 Both directions of the mapping use the same target pose: the env's, at the time of the observation.
 """
 
@@ -44,6 +54,7 @@ from prompted_explore.envs.primitive_schema import (
 
 FrameKind = Literal["world", "target"]
 PushDirection = Literal["world", "bearing"]
+PushStart = Literal["offset", "polar"]
 
 
 @dataclass(frozen=True)
@@ -59,8 +70,20 @@ class ActionFrameConfig:
     grasp_radius: float = 0.04  # m: grasp centre offsets from the target's centre
     push_radius: float = 0.12   # m: push start offsets from the target's centre
     push_direction: PushDirection = "world"  # target frame: the direction head is a world angle or a bearing
+    push_start: PushStart = "offset"  # target frame: push start as x, y offsets, or polar around the target
+    polar_distance: tuple[float, float] = (0.05, 0.15)  # m: push-start distance range (polar)
+    polar_deviation: float = math.pi / 6  # rad: direction band around the bearing to the target (polar)
 
     def __post_init__(self) -> None:
+        if self.push_start not in ("offset", "polar"):
+            raise ValueError(f"action.push_start must be 'offset' or 'polar', got {self.push_start!r}")
+        if self.push_start == "polar" and self.frame != "target":
+            raise ValueError("action.push_start=polar places pushes around the target: it needs action.frame=target")
+        if self.push_start == "polar" and self.push_direction != "world":
+            raise ValueError("action.push_start=polar aims every push at the target already: leave push_direction at world")
+        lo, hi = self.polar_distance
+        if not 0 <= lo < hi or not 0 < self.polar_deviation <= math.pi:
+            raise ValueError("action.polar_distance must be 0 <= low < high and polar_deviation in (0, pi]")
         if self.frame not in ("world", "target"):
             raise ValueError(f"action.frame must be 'world' or 'target', got {self.frame!r}")
         if self.push_direction not in ("world", "bearing"):
@@ -94,6 +117,8 @@ class ActionFrame:
             }
             return Primitive("grasp", {k: float(v) for k, v in params.items()})
         q = a[PUSH_SLICE]
+        if self.cfg.push_start == "polar":
+            return self._polar_push(q, target)
         x = _clip(PUSH, "x", target.x + q[0] * self.cfg.push_radius)
         y = _clip(PUSH, "y", target.y + q[1] * self.cfg.push_radius)
         direction = PUSH.spec("direction").to_physical(q[2])
@@ -116,6 +141,9 @@ class ActionFrame:
                 wrap_half(p["yaw"] - target.yaw) / (math.pi / 2),
             ]
             a[0], own, other = 1.0, GRASP_SLICE, PUSH_SLICE
+        elif self.cfg.push_start == "polar":
+            head = self._polar_head(p, target)
+            a[0], own, other = -1.0, PUSH_SLICE, GRASP_SLICE
         else:
             direction = p["direction"]
             if self.cfg.push_direction == "bearing":
@@ -131,6 +159,31 @@ class ActionFrame:
         if other_head is not None:
             a[other] = other_head
         return a
+
+
+    def _polar_push(self, q: np.ndarray, target: TargetPose) -> Primitive:
+        """A push head in the polar frame: angle around the target, distance, deviation, length."""
+        theta = target.yaw + q[0] * math.pi
+        lo, hi = self.cfg.polar_distance
+        d = lo + (q[1] + 1.0) / 2.0 * (hi - lo)
+        x = _clip(PUSH, "x", target.x + d * math.cos(theta))
+        y = _clip(PUSH, "y", target.y + d * math.sin(theta))
+        direction = math.remainder(_bearing(x, y, target) + q[2] * self.cfg.polar_deviation, 2 * math.pi)
+        params = {"x": x, "y": y, "direction": direction, "length": PUSH.spec("length").to_physical(q[3])}
+        return Primitive("push", {k: float(v) for k, v in params.items()})
+
+    def _polar_head(self, p: dict, target: TargetPose) -> list[float]:
+        """Inverse of :meth:`_polar_push` (values beyond its reach come out beyond [-1, 1], then clipped)."""
+        dx, dy = p["x"] - target.x, p["y"] - target.y
+        theta = math.atan2(dy, dx)
+        lo, hi = self.cfg.polar_distance
+        deviation = math.remainder(p["direction"] - _bearing(p["x"], p["y"], target), 2 * math.pi)
+        return [
+            math.remainder(theta - target.yaw, 2 * math.pi) / math.pi,
+            2.0 * (math.hypot(dx, dy) - lo) / (hi - lo) - 1.0,
+            deviation / self.cfg.polar_deviation,
+            PUSH.spec("length").to_normalized(p["length"]),
+        ]
 
 
 def _bearing(x: float, y: float, target: TargetPose) -> float:

@@ -22,12 +22,13 @@ from prompted_explore.envs.action_frame import ActionFrame, ActionFrameConfig, T
 from prompted_explore.envs.observation import (
     HISTORY,
     MAX_BLOCKS,
-    OBS_DIM,
     OBS_HIGH,
     OBS_LOW,
     SCALINGS,
     ActionRecord,
     encode_observation,
+    encode_sides,
+    observation_dim,
     scale_observation,
 )
 from prompted_explore.envs.primitive_schema import ACTION_DIM, Primitive
@@ -39,9 +40,11 @@ from prompted_explore.envs.scene import (
     SamplerConfig,
     Scene,
     SceneSampler,
+    blocked_sides,
     load_scene,
     load_scene_dir,
     scene_occlusion,
+    side_gaps,
 )
 from prompted_explore.envs.sim import SimConfig, Simulator
 from prompted_explore.envs.task import PushGraspTask, TaskConfig
@@ -52,7 +55,8 @@ PARKING_Z = -1.0
 
 @dataclass(frozen=True)
 class ObservationConfig:
-    scaling: str = "none"  # none | affine (observation.scale_observation)
+    scaling: str = "none"  # none | affine | affine_target (observation.scale_observation)
+    sides: bool = False    # append the target's side gaps / blocked flags (observation.encode_sides)
 
     def __post_init__(self) -> None:
         if self.scaling not in SCALINGS:
@@ -126,7 +130,8 @@ class PushGraspEnv(gym.Env):
 
             self.cfg.sim = replace(self.cfg.sim, gui=True)
         self.action_space = gym.spaces.Box(-1.0, 1.0, (ACTION_DIM,), dtype=np.float32)
-        self.observation_space = gym.spaces.Box(OBS_LOW, OBS_HIGH, (OBS_DIM,), dtype=np.float32)
+        obs_dim = observation_dim(self.cfg.observation.sides)
+        self.observation_space = gym.spaces.Box(OBS_LOW, OBS_HIGH, (obs_dim,), dtype=np.float32)
         self.sim = Simulator(self.cfg.sim)
         self.robot = KukaWsg50(self.sim, self.cfg.robot)
         self.robot.home(HOME)
@@ -299,7 +304,19 @@ class PushGraspEnv(gym.Env):
         tool, yaw = self.robot.tool_pose()
         progress = self._counts["primitives"] / self.cfg.task.max_primitives
         obs = encode_observation(tool, yaw, self.robot.gripper_opening(), rows, list(self._history), progress)
-        return scale_observation(obs, self.cfg.observation.scaling)
+        obs = scale_observation(obs, self.cfg.observation.scaling)
+        if not self.cfg.observation.sides:
+            return obs
+        return np.concatenate([obs, self._side_rows()]).astype(np.float32)
+
+    def _side_rows(self) -> np.ndarray:
+        """The target's side gaps and blocked flags, as the scene abstraction computes them."""
+        live = self._live_blocks()
+        target = live[self.target_index] if self.target_index < len(live) else None
+        if target is None:
+            return encode_sides(None, None)
+        others = [b for i, b in enumerate(live) if b is not None and i != self.target_index]
+        return encode_sides(side_gaps(target, others), blocked_sides(target, others, self.cfg.occlusion), target.yaw)
 
     def scene_abstraction(self) -> dict:
         """xi(s): the structured scene description the LLM prompt is built from."""

@@ -11,8 +11,18 @@ Layout of the flat ``float32`` vector (``OBS_DIM`` = 117)::
               the 4 parameters of that primitive normalised to [-1, 1], outcome flag (grasp held /
               push moved a block)
     [116]     progress: primitives done / T_max
+    [117:133] only with ``observation.sides``: the target's four sides (+x, +y, -x, -y of its own frame),
+              rows of 4: free gap in front of the side / 0.2 m (the abstraction's horizon), blocked
+              (0/1), cos and sin of the side's outward normal in the world
 
 ``decode_observation`` turns a vector back into this structure.
+
+Sides (``observation.sides``): the per-side gaps and blocked flags are what the scene abstraction
+gives the LLM (``envs/abstraction.py``) and what decides whether a grasp can close. Without them the
+MLP must compute rotated-rectangle clearances from raw block poses before it can tell a pocket from a
+free target or which neighbour to push; with them the learner reads the same object-centric summary as
+the proposer, so a comparison with and without the LLM is one of proposals, not of information. The
+normals are in the world because push offsets are measured along the world axes.
 
 Scaling (``observation.scaling``): ``none`` gives the values above in metres — positions over a 20 x
 40 cm workspace then span a few hundredths of the [-5, 5] box and reach the MLP almost unscaled.
@@ -41,6 +51,9 @@ HISTORY_DIM = 7
 OBS_DIM = ROBOT_DIM + MAX_BLOCKS * BLOCK_DIM + HISTORY * HISTORY_DIM + 1
 BLOCKS_AT = ROBOT_DIM
 HISTORY_AT = BLOCKS_AT + MAX_BLOCKS * BLOCK_DIM
+SIDE_DIM = 4
+SIDES_DIM = 4 * SIDE_DIM
+SIDES_HORIZON = 0.20  # m: the gap cap of scene.side_gaps
 OBS_LOW, OBS_HIGH = -5.0, 5.0
 SCALINGS = ("none", "affine", "affine_target")
 RELATIVE_SCALE = 0.1  # m: neighbour offsets from the target under affine_target
@@ -108,6 +121,32 @@ def unscale_observation(obs: np.ndarray, scaling: str) -> np.ndarray:
     return out
 
 
+def observation_dim(sides: bool) -> int:
+    """Length of the observation vector: the base layout, plus the side rows when ``sides`` is on."""
+    return OBS_DIM + (SIDES_DIM if sides else 0)
+
+
+def encode_sides(gaps: list[float] | None, blocked: list[bool] | None, target_yaw: float = 0.0) -> np.ndarray:
+    """The side rows (``[117:133]``); all zeros when the target is off the table (``gaps`` None)."""
+    out = np.zeros(SIDES_DIM, dtype=np.float32)
+    if gaps is None or blocked is None:
+        return out
+    for k in range(4):
+        normal = target_yaw + k * math.pi / 2
+        out[k * SIDE_DIM : (k + 1) * SIDE_DIM] = (min(gaps[k], SIDES_HORIZON) / SIDES_HORIZON, float(blocked[k]),
+                                                  math.cos(normal), math.sin(normal))
+    return out
+
+
+def decode_sides(obs: np.ndarray) -> list[dict]:
+    """The side rows of an observation with ``sides`` (empty when the target is gone)."""
+    rows = np.asarray(obs, dtype=np.float64)[OBS_DIM : OBS_DIM + SIDES_DIM].reshape(4, SIDE_DIM)
+    if not rows.any():
+        return []
+    return [{"gap": float(r[0] * SIDES_HORIZON), "blocked": bool(r[1] > 0.5), "normal_yaw": math.atan2(r[3], r[2])}
+            for r in rows]
+
+
 @dataclass(frozen=True)
 class ActionRecord:
     primitive: Primitive
@@ -151,9 +190,10 @@ def encode_observation(
 def decode_observation(obs: np.ndarray, scaling: str = "none") -> dict:
     """Structured scene from an observation vector (inverse of :func:`encode_observation`)."""
     obs = np.asarray(obs, dtype=np.float64)
-    if obs.shape != (OBS_DIM,):
-        raise ValueError(f"observation must have shape ({OBS_DIM},), got {obs.shape}")
-    obs = unscale_observation(obs, scaling)
+    if obs.shape not in ((OBS_DIM,), (OBS_DIM + SIDES_DIM,)):
+        raise ValueError(f"observation must have shape ({OBS_DIM},) or ({OBS_DIM + SIDES_DIM},) with sides, got {obs.shape}")
+    sides = decode_sides(obs) if obs.shape[0] > OBS_DIM else None
+    obs = unscale_observation(obs[:OBS_DIM], scaling)
     yaw = 0.5 * math.atan2(obs[4], obs[3])
     blocks = []
     for i in range(MAX_BLOCKS):
@@ -180,9 +220,12 @@ def decode_observation(obs: np.ndarray, scaling: str = "none") -> dict:
         spec = PRIMITIVES[name]
         params = {p.name: p.to_physical(float(v)) for p, v in zip(spec.params, obs[row + 2 : row + 6])}
         history.append({"primitive": name, "params": params, "success": bool(obs[row + 6] > 0.5)})
-    return {
+    out = {
         "robot": {"tool_position": obs[0:3].tolist(), "yaw": yaw, "opening": float(obs[5])},
         "blocks": blocks,
         "history": history,
         "progress": float(obs[-1]),
     }
+    if sides is not None:
+        out["sides"] = sides
+    return out

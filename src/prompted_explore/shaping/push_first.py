@@ -10,6 +10,14 @@
 tau is the within-episode step index of the action (0 for the first), cnt_push the early-push bonuses
 already paid this episode, cnt_grasp the grasp attempts before this one, phi_ws(s') = -(number of
 blocks that left the workspace with this step) <= 0. Counters reset with the episode.
+
+``push_bonus`` says which pushes earn w_push: ``early`` (Eq. (1) as printed: every push while the
+bonus lasts) or ``unblocking`` (an extension, reported beside Eq. (1), never in its place: only a push
+that turns a target with no free closing axis into one with at least one, i.e. a push that makes a
+grasp possible). The second is the goal-oriented push reward of Xu et al. (2021), who pay a push only
+when it raises the target's grasp affordance; here the affordance is the scene abstraction's free
+closing axes, the same geometry that decides whether a grasp can close. It cannot be farmed: pushes in
+a scene whose target is already graspable earn nothing.
 """
 
 from __future__ import annotations
@@ -17,6 +25,8 @@ from __future__ import annotations
 from dataclasses import asdict, dataclass
 
 import gymnasium as gym
+
+PUSH_BONUS = ("early", "unblocking")
 
 
 @dataclass(frozen=True)
@@ -32,8 +42,11 @@ class PushFirstConfig:
     eta: float = 1.0
     t_max: int = 10
     w_ws: float = 0.1
+    push_bonus: str = "early"  # early (Eq. (1)) | unblocking (only pushes that free a closing axis)
 
     def __post_init__(self) -> None:
+        if self.push_bonus not in PUSH_BONUS:
+            raise ValueError(f"shaping.push_bonus must be one of {PUSH_BONUS}, got {self.push_bonus!r}")
         if self.tau_cut <= 0 or self.t_max <= 0:
             raise ValueError("tau_cut and t_max must be > 0")
         if self.n_push < 0 or self.b_grasp < 0:
@@ -41,10 +54,12 @@ class PushFirstConfig:
 
 
 def shaped_reward(cfg: PushFirstConfig, r_task: float, is_push: bool, tau: int, cnt_push: int, cnt_grasp: int,
-                  blocks_left_workspace: int) -> tuple[float, dict]:
-    """Eq. (1): the shaped reward and its terms."""
+                  blocks_left_workspace: int, unblocked: bool = False) -> tuple[float, dict]:
+    """Eq. (1): the shaped reward and its terms (``unblocked``: this push freed a closing axis, which
+    ``push_bonus=unblocking`` requires for the bonus)."""
     w_push = cfg.lambda_0 * max(0.0, 1.0 - tau / cfg.tau_cut)
-    push_bonus = w_push if (is_push and cnt_push < cfg.n_push) else 0.0
+    earns = cfg.push_bonus == "early" or unblocked
+    push_bonus = w_push if (is_push and earns and cnt_push < cfg.n_push) else 0.0
     grasp_cost = 0.0 if is_push else cfg.kappa_0 + (cfg.kappa_tax if cnt_grasp >= cfg.b_grasp else 0.0)
     time_term = cfg.w_time * (-cfg.lambda_time * (1.0 + cfg.eta * tau / cfg.t_max))
     ws_term = cfg.w_ws * (-float(blocks_left_workspace))
@@ -61,16 +76,22 @@ class PushFirstShaping(gym.Wrapper):
         self._tau = 0
         self._cnt_push = 0
         self._cnt_grasp = 0
+        self._graspable = True
 
     def reset(self, **kwargs):
         self._tau = self._cnt_push = self._cnt_grasp = 0
-        return self.env.reset(**kwargs)
+        obs, info = self.env.reset(**kwargs)
+        self._graspable = _graspable(info)
+        return obs, info
 
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(action)
         is_push = info["primitive"] == "push"
         r_task = self.env.unwrapped.cfg.task.success_reward if info["success"] else 0.0
-        total, terms = shaped_reward(self.cfg, r_task, is_push, self._tau, self._cnt_push, self._cnt_grasp, len(info["left_workspace"]))
+        graspable, was = _graspable(info), self._graspable
+        self._graspable = graspable
+        total, terms = shaped_reward(self.cfg, r_task, is_push, self._tau, self._cnt_push, self._cnt_grasp,
+                                     len(info["left_workspace"]), unblocked=is_push and graspable and not was)
         if terms["push_bonus"] > 0:
             self._cnt_push += 1
         if not is_push:
@@ -78,3 +99,9 @@ class PushFirstShaping(gym.Wrapper):
         self._tau += 1
         info = {**info, "shaping": {**terms, "env_reward": reward, "config": asdict(self.cfg)}}
         return obs, float(total), terminated, truncated, info
+
+
+def _graspable(info: dict) -> bool:
+    """Whether the target has a free closing axis (False once it is off the table)."""
+    target = info["abstraction"].get("target")
+    return bool(target and target["free_grasp_yaws"])
