@@ -23,9 +23,9 @@ from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.guidance.heuristic import push_candidates
 
 SETTINGS = {
-    "offset, world direction (default)": {"frame": "target"},
-    "offset, bearing direction (c21)": {"frame": "target", "push_direction": "bearing"},
-    "polar around the target (c31)": {"frame": "target", "push_start": "polar"},
+    "offset, world direction (env=push_grasp_offset)": {"frame": "target", "push_start": "offset"},
+    "offset, bearing direction (c21)": {"frame": "target", "push_start": "offset", "push_direction": "bearing"},
+    "polar around the target (c31, the default)": {"frame": "target", "push_start": "polar"},
 }
 
 
