@@ -19,13 +19,27 @@ def cache_key(model: str, messages: list[dict], sampling: dict) -> str:
     return hashlib.sha256(blob.encode()).hexdigest()
 
 
+def _enable_wal(db: sqlite3.Connection, attempts: int = 200, pause_s: float = 0.05) -> None:
+    """Switch the file to WAL (parallel sweep jobs share one cache). The switch needs an exclusive lock,
+    and a second process opening the same fresh file at that moment gets "database is locked" at once —
+    SQLite does not always call the busy handler for it — so retry for up to ~10 s before giving up."""
+    for attempt in range(attempts):
+        try:
+            db.execute("PRAGMA journal_mode=WAL")
+            return
+        except sqlite3.OperationalError as err:
+            if "locked" not in str(err) or attempt == attempts - 1:
+                raise
+            time.sleep(pause_s)
+
+
 class ProposalCache:
     def __init__(self, path: str | Path) -> None:
         self.path = Path(path)
         self.path.parent.mkdir(parents=True, exist_ok=True)
         self._lock = threading.Lock()
         self._db = sqlite3.connect(self.path, check_same_thread=False, timeout=30)
-        self._db.execute("PRAGMA journal_mode=WAL")
+        _enable_wal(self._db)
         self._db.execute(
             "CREATE TABLE IF NOT EXISTS proposals (key TEXT PRIMARY KEY, model TEXT, text TEXT, "
             "tokens_in INTEGER, tokens_out INTEGER, cost REAL, created REAL)"
