@@ -14,7 +14,9 @@ from __future__ import annotations
 
 import argparse
 import json
+import subprocess
 import sys
+import time
 from pathlib import Path
 
 import numpy as np
@@ -60,6 +62,7 @@ def main(argv: list[str] | None = None) -> None:
     ap.add_argument("--seed", type=int, default=5000)
     ap.add_argument("--out", type=Path, default=None)
     args = ap.parse_args(argv)
+    started = time.perf_counter()
     rows = {name: measure(cfg, args.scenes, args.seed) for name, cfg in SETTINGS.items()}
     lines = ["| push parameterisation | high pockets | random pushes that clear one | the heuristic's push |",
              "|---|---|---|---|"]
@@ -71,7 +74,10 @@ def main(argv: list[str] | None = None) -> None:
     if args.out:
         args.out.mkdir(parents=True, exist_ok=True)
         (args.out / "push_reach.md").write_text(text + "\n")
-        (args.out / "push_reach.json").write_text(json.dumps({"command": "python " + " ".join(sys.argv), **rows}, indent=1))
+        commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, cwd=Path(__file__).parent).stdout.strip()
+        meta = {"command": "python " + " ".join(sys.argv), "commit": commit,
+                "wall_time_s": round(time.perf_counter() - started, 1), "results": rows}
+        (args.out / "meta.json").write_text(json.dumps(meta, indent=1) + "\n")
 
 
 if __name__ == "__main__":
