@@ -132,34 +132,35 @@ class ActionFrame:
         if not self.relative or target is None:
             return primitive_to_action(prim, other_head)
         a = np.zeros(ACTION_DIM, dtype=np.float32)
+        own, other = (GRASP_SLICE, PUSH_SLICE) if prim.name == "grasp" else (PUSH_SLICE, GRASP_SLICE)
+        a[0] = 1.0 if prim.name == "grasp" else -1.0
+        a[own] = np.clip(self.unclipped_head(prim, target), -1.0, 1.0)
+        if other_head is not None:
+            a[other] = other_head
+        return a
+
+    def unclipped_head(self, prim: Primitive, target: TargetPose) -> list[float]:
+        """The primitive's own head in this (target-relative) frame before clipping: a value beyond
+        [-1, 1] is a primitive the frame cannot reach (``to_action`` projects it onto the frame's edge)."""
         p = prim.params
         if prim.name == "grasp":
-            head = [
+            return [
                 (p["x"] - target.x) / self.cfg.grasp_radius,
                 (p["y"] - target.y) / self.cfg.grasp_radius,
                 GRASP.spec("z").to_normalized(p["z"]),
                 wrap_half(p["yaw"] - target.yaw) / (math.pi / 2),
             ]
-            a[0], own, other = 1.0, GRASP_SLICE, PUSH_SLICE
-        elif self.cfg.push_start == "polar":
-            head = self._polar_head(p, target)
-            a[0], own, other = -1.0, PUSH_SLICE, GRASP_SLICE
-        else:
-            direction = p["direction"]
-            if self.cfg.push_direction == "bearing":
-                direction = math.remainder(direction - _bearing(p["x"], p["y"], target), 2 * math.pi)
-            head = [
-                (p["x"] - target.x) / self.cfg.push_radius,
-                (p["y"] - target.y) / self.cfg.push_radius,
-                PUSH.spec("direction").to_normalized(direction),
-                PUSH.spec("length").to_normalized(p["length"]),
-            ]
-            a[0], own, other = -1.0, PUSH_SLICE, GRASP_SLICE
-        a[own] = np.clip(head, -1.0, 1.0)
-        if other_head is not None:
-            a[other] = other_head
-        return a
-
+        if self.cfg.push_start == "polar":
+            return self._polar_head(p, target)
+        direction = p["direction"]
+        if self.cfg.push_direction == "bearing":
+            direction = math.remainder(direction - _bearing(p["x"], p["y"], target), 2 * math.pi)
+        return [
+            (p["x"] - target.x) / self.cfg.push_radius,
+            (p["y"] - target.y) / self.cfg.push_radius,
+            PUSH.spec("direction").to_normalized(direction),
+            PUSH.spec("length").to_normalized(p["length"]),
+        ]
 
     def _polar_push(self, q: np.ndarray, target: TargetPose) -> Primitive:
         """A push head in the polar frame: angle around the target, distance, deviation, length."""

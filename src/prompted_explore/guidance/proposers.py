@@ -73,6 +73,12 @@ def reason_kind(reason: str | None) -> str:
     return head if head in ("backend", "budget") else "other"
 
 
+def target_pose(abstraction: dict) -> list[float] | None:
+    """[x, y, yaw] of the target in the scene abstraction (None when it left the table)."""
+    target = abstraction.get("target")
+    return None if not target else [*target["position"], target["yaw"]]
+
+
 class BaseProposer:
     name = "base"
 
@@ -81,11 +87,14 @@ class BaseProposer:
         self.log = ProposalLog(log_path) if log_path else None
         self.stats = {"proposals": 0, "valid": 0, "invalid": 0}
 
-    def _finish(self, proposal: Proposal) -> Proposal:
+    def _finish(self, proposal: Proposal, abstraction: dict) -> Proposal:
+        """Count the proposal and log it with the target's pose it was made for: the record then tells,
+        without the run, where the proposal lay relative to the target (how often the env's action frame
+        had to clip it: experiments/diagnostics/proposal_reach.py)."""
         self.stats["proposals"] += 1
         self.stats["valid" if proposal.valid else "invalid"] += 1
         if self.log is not None:
-            self.log.write(proposal.record())
+            self.log.write({**proposal.record(), "target_pose": target_pose(abstraction)})
         return proposal
 
     def _validated(self, prim, abstraction, **kw) -> Proposal:
@@ -105,10 +114,10 @@ class HeuristicProposer(BaseProposer):
         t0 = time.perf_counter()
         prim = heuristic_primitive(abstraction)
         if prim is None:
-            return self._finish(Proposal(None, False, "no target", self.name))
+            return self._finish(Proposal(None, False, "no target", self.name), abstraction)
         p = self._validated(prim, abstraction)
         p.latency_s = time.perf_counter() - t0
-        return self._finish(p)
+        return self._finish(p, abstraction)
 
 
 class RandomProposer(BaseProposer):
@@ -125,7 +134,7 @@ class RandomProposer(BaseProposer):
         prim = action_to_primitive(self.rng.uniform(-1.0, 1.0, 9))
         p = self._validated(prim, abstraction)
         p.latency_s = time.perf_counter() - t0
-        return self._finish(p)
+        return self._finish(p, abstraction)
 
 
 class LLMProposer(BaseProposer):
@@ -176,13 +185,13 @@ class LLMProposer(BaseProposer):
                 if not self._budget_warned:
                     log.warning("LLM proposer %s: %s; no more proposals this run", self.name, over)
                     self._budget_warned = True
-                return self._finish(Proposal(None, False, f"budget: {over}", self.name, prompt_hash=phash))
+                return self._finish(Proposal(None, False, f"budget: {over}", self.name, prompt_hash=phash), abstraction)
             self.calls += 1
             try:
                 comp = self.backend.complete(messages)
             except BackendError as err:
                 self.failures += 1
-                return self._finish(Proposal(None, False, f"backend: {err}", self.name, prompt_hash=phash))
+                return self._finish(Proposal(None, False, f"backend: {err}", self.name, prompt_hash=phash), abstraction)
             text, t_in, t_out, cost, latency = comp.text, comp.tokens_in, comp.tokens_out, comp.cost, comp.latency_s
             self.cost_usd += cost
             if self.cache is not None:
@@ -191,5 +200,5 @@ class LLMProposer(BaseProposer):
         try:
             prim = parse_answer(text)
         except ContractError as err:
-            return self._finish(Proposal(None, False, f"contract: {err}", self.name, **kw))
-        return self._finish(self._validated(prim, abstraction, **kw))
+            return self._finish(Proposal(None, False, f"contract: {err}", self.name, **kw), abstraction)
+        return self._finish(self._validated(prim, abstraction, **kw), abstraction)
