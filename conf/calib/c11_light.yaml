@@ -9,7 +9,7 @@ run_name: calib_c11_light__seed${seed}
 env:
   motion: {blocked_grasp: close}
   action: {push_start: offset, frame: target}
-  observation: {scaling: affine}
+  observation: {scaling: affine, sides: false}
 algo:
   ent_coef: "0.01"
   gamma: 0.95   # the default then

@@ -10,7 +10,7 @@ run_name: calib_c16_heuristic__seed${seed}
 env:
   motion: {blocked_grasp: close}
   action: {push_start: offset, frame: target}
-  observation: {scaling: affine}
+  observation: {scaling: affine, sides: false}
 algo:
   ent_coef: "0.01"
   gamma: 0.9

@@ -10,7 +10,7 @@ variant: c18_abort
 run_name: calib_c18_abort__seed${seed}
 env:
   action: {push_start: offset, frame: target}
-  observation: {scaling: none}
+  observation: {scaling: none, sides: false}
   motion: {blocked_grasp: abort}
 algo:
   ent_coef: "0.01"

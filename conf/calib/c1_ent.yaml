@@ -9,7 +9,7 @@ run_name: calib_c1_ent__seed${seed}
 env:
   motion: {blocked_grasp: close}
   action: {push_start: offset, frame: world}
-  observation: {scaling: none}
+  observation: {scaling: none, sides: false}
 algo:
   ent_coef: "0.01"
   gamma: 0.95   # the default then

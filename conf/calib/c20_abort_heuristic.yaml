@@ -10,7 +10,7 @@ variant: c20_abort_heuristic
 run_name: calib_c20_abort_heuristic__seed${seed}
 env:
   action: {push_start: offset, frame: target}
-  observation: {scaling: none}
+  observation: {scaling: none, sides: false}
   motion: {blocked_grasp: abort}
 algo:
   ent_coef: "0.01"

@@ -9,7 +9,7 @@ variant: c21_abort_bearing
 run_name: calib_c21_abort_bearing__seed${seed}
 env:
   action: {push_start: offset, frame: target, push_direction: bearing}
-  observation: {scaling: none}
+  observation: {scaling: none, sides: false}
   motion: {blocked_grasp: abort}
 algo:
   ent_coef: "0.01"

@@ -8,7 +8,7 @@ variant: c22_abort_bearing_sparse
 run_name: calib_c22_abort_bearing_sparse__seed${seed}
 env:
   action: {push_start: offset, frame: target, push_direction: bearing}
-  observation: {scaling: none}
+  observation: {scaling: none, sides: false}
   motion: {blocked_grasp: abort}
 algo:
   ent_coef: "0.01"

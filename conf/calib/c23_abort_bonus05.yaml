@@ -8,7 +8,7 @@ variant: c23_abort_bonus05
 run_name: calib_c23_abort_bonus05__seed${seed}
 env:
   action: {push_start: offset, frame: target}
-  observation: {scaling: none}
+  observation: {scaling: none, sides: false}
   motion: {blocked_grasp: abort}
 algo:
   ent_coef: "0.01"

@@ -8,7 +8,7 @@ variant: c24_abort_relobs
 run_name: calib_c24_abort_relobs__seed${seed}
 env:
   action: {push_start: offset, frame: target}
-  observation: {scaling: affine_target}
+  observation: {scaling: affine_target, sides: false}
   motion: {blocked_grasp: abort}
 algo:
   ent_coef: "0.01"

@@ -8,7 +8,7 @@ variant: c26_abort_starts2000
 run_name: calib_c26_abort_starts2000__seed${seed}
 env:
   action: {push_start: offset, frame: target}
-  observation: {scaling: none}
+  observation: {scaling: none, sides: false}
   motion: {blocked_grasp: abort}
 algo:
   ent_coef: "0.01"

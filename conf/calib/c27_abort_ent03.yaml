@@ -8,7 +8,7 @@ variant: c27_abort_ent03
 run_name: calib_c27_abort_ent03__seed${seed}
 env:
   action: {push_start: offset, frame: target}
-  observation: {scaling: none}
+  observation: {scaling: none, sides: false}
   motion: {blocked_grasp: abort}
 algo:
   ent_coef: "0.03"

@@ -8,7 +8,7 @@ variant: c28_abort_relobs_bearing
 run_name: calib_c28_abort_relobs_bearing__seed${seed}
 env:
   action: {push_start: offset, frame: target, push_direction: bearing}
-  observation: {scaling: affine_target}
+  observation: {scaling: affine_target, sides: false}
   motion: {blocked_grasp: abort}
 algo:
   ent_coef: "0.01"

@@ -9,7 +9,7 @@ variant: c30_abort_goalpush
 run_name: calib_c30_abort_goalpush__seed${seed}
 env:
   action: {push_start: offset, frame: target}
-  observation: {scaling: none}
+  observation: {scaling: none, sides: false}
   motion: {blocked_grasp: abort}
 algo:
   ent_coef: "0.01"

@@ -8,7 +8,7 @@ variant: c33_abort_polar_goalpush
 run_name: calib_c33_abort_polar_goalpush__seed${seed}
 env:
   action: {frame: target, push_start: polar}
-  observation: {scaling: none}
+  observation: {scaling: none, sides: false}
   motion: {blocked_grasp: abort}
 algo:
   ent_coef: "0.01"

@@ -9,7 +9,7 @@ variant: c34_abort_polar_narrow
 run_name: calib_c34_abort_polar_narrow__seed${seed}
 env:
   action: {frame: target, push_start: polar, polar_distance: [0.06, 0.12], polar_deviation: 0.2618}
-  observation: {scaling: none}
+  observation: {scaling: none, sides: false}
   motion: {blocked_grasp: abort}
 algo:
   ent_coef: "0.01"

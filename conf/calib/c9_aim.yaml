@@ -9,7 +9,7 @@ run_name: calib_c9_aim__seed${seed}
 env:
   motion: {blocked_grasp: close}
   action: {push_start: offset, frame: target, push_direction: bearing}
-  observation: {scaling: affine_target}
+  observation: {scaling: affine_target, sides: false}
 algo:
   ent_coef: "0.01"
   gamma: 0.95   # the default then

@@ -1,6 +1,7 @@
 # PushGrasp-v0 settings (prompted_explore.envs.env.EnvConfig); every key is checked by the env.
 # Action frame, push parameterisation, observation scaling and blocked grasps as calibrated (docs/calibration.md); the first
-# setting: env=push_grasp_world; the calibrated env of 0a6226a (blocked grasps close): env=push_grasp_close.
+# setting: env=push_grasp_world; the calibrated env of 0a6226a (blocked grasps close): env=push_grasp_close;
+# offset pushes (96a2ef0): env=push_grasp_offset; polar pushes without side rows (6bbf7d5): env=push_grasp_polar.
 # Units: metres, radians, seconds, newtons. Timeouts are simulation steps.
 sim:
   time_step: 0.004166666666666667   # 1/240 s
@@ -26,5 +27,5 @@ action:                   # envs/action_frame.py: where an action's positions ar
   polar_deviation: 0.5236   # rad: +- direction band around the bearing to the target (polar)
 observation:
   scaling: none             # none (metres) | affine (fixed map to ~[-1, 1]) | affine_target (envs/observation.py)
-  sides: false              # append the target's side gaps and blocked flags (the abstraction's summary)
+  sides: true               # append the target's side gaps and blocked flags (the abstraction's summary; c32 at paper scale)
 scene_files: []             # files/directories of scene files to draw episodes from instead of sampling

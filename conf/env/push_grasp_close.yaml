@@ -8,3 +8,5 @@ action:
   push_start: offset   # pushes as x, y offsets from the target, as at 0a6226a
 motion:
   blocked_grasp: close
+observation:
+  sides: false        # no side rows in the observation, as then

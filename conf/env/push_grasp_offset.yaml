@@ -7,3 +7,5 @@ defaults:
   - _self_
 action:
   push_start: offset
+observation:
+  sides: false        # no side rows in the observation, as then

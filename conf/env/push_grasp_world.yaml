@@ -9,5 +9,6 @@ action:
   push_start: offset
 observation:
   scaling: none
+  sides: false        # no side rows in the observation, as then
 motion:
   blocked_grasp: close
