@@ -70,3 +70,14 @@ def test_pushes_and_grasps_beyond_the_frame_are_counted_by_component(high):
     assert dict(res["push"]["components"]) == {"distance": 1}
     assert res["grasp"]["valid"] == 2 and res["grasp"]["beyond"] == 1
     assert dict(res["grasp"]["components"]) == {"x offset": 1}
+
+
+def test_a_partial_last_line_is_skipped_and_counted(tmp_path):
+    path = tmp_path / "proposals.jsonl"
+    rec = {"valid": True, "primitive": None, "target_pose": None}
+    path.write_text(json.dumps(rec) + "\n" + json.dumps(rec)[:17])  # a run killed mid-write
+    records, bad = proposal_reach.read_records(path)
+    assert (len(records), bad) == (1, 1)
+    out = tmp_path / "out"
+    proposal_reach.main(["--proposals", str(path), "--out", str(out)])
+    assert json.loads((out / "meta.json").read_text())["unreadable_lines"] == {str(path): 1}

@@ -37,6 +37,24 @@ def frame_from_env_config(path: Path) -> ActionFrame:
     return ActionFrame(ActionFrameConfig(**action))
 
 
+def read_records(path: Path) -> tuple[list[dict], int]:
+    """The file's JSON records and how many lines could not be read (skipped, never fatal)."""
+    records, bad = [], 0
+    for line in path.read_text().splitlines():
+        if not line.strip():
+            continue
+        try:
+            rec = json.loads(line)
+        except json.JSONDecodeError:
+            bad += 1
+            continue
+        if isinstance(rec, dict):
+            records.append(rec)
+        else:
+            bad += 1
+    return records, bad
+
+
 def count(records: list[dict], frame: ActionFrame, tol: float = 1e-6) -> dict:
     """Valid proposals with a target pose, those beyond the frame's reach, and by which component."""
     out = {name: {"valid": 0, "beyond": 0, "components": Counter()} for name in HEADS}
@@ -73,9 +91,14 @@ def main(argv: list[str] | None = None) -> None:
     t0 = time.time()
     frame = frame_from_env_config(args.env_config)
     per_file = {}
+    unreadable = {}
     for path in args.proposals:
-        records = [json.loads(line) for line in path.read_text().splitlines() if line.strip()]
+        records, bad = read_records(path)
         per_file[f"{path.parent.name}/{path.name}"] = count(records, frame)
+        if bad:
+            unreadable[str(path)] = bad
+            print(f"{path}: skipped {bad} unreadable line(s) (a run killed mid-write leaves a partial last line)",
+                  file=sys.stderr)
     args.out.mkdir(parents=True, exist_ok=True)
     table = to_markdown(per_file)
     (args.out / "proposal_reach.md").write_text(table)
@@ -83,6 +106,7 @@ def main(argv: list[str] | None = None) -> None:
     (args.out / "meta.json").write_text(json.dumps({
         "command": "python experiments/diagnostics/proposal_reach.py " + " ".join(sys.argv[1:] if argv is None else argv),
         "commit": commit, "env_config": str(args.env_config), "wall_time_s": round(time.time() - t0, 1),
+        "unreadable_lines": unreadable,
         "results": {k: {p: {**r, "components": dict(r["components"])} for p, r in v.items()} for k, v in per_file.items()},
     }, indent=1))
     print(table)
