@@ -7,7 +7,7 @@ STAMP := $(VENV)/.installed
 
 .DEFAULT_GOAL := help
 ARGS ?=
-.PHONY: help install chromium train sweep sweep-ray sweep-slurm reproduce-table table mlflow-ui mlflow-server screenshot demo test test-all lint bench eval-scenes scenes clean
+.PHONY: help install lock chromium train sweep sweep-ray sweep-slurm reproduce-table table mlflow-ui mlflow-server screenshot demo test test-all lint bench eval-scenes scenes clean
 
 help: ## show this help
 	@grep -hE '^[a-zA-Z_-]+:.*?## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*?## "}; {printf "  \033[36m%-12s\033[0m %s\n", $$1, $$2}'
@@ -15,14 +15,24 @@ help: ## show this help
 # llama-cpp-python builds from source; its default build segfaults in the AMX kernels on these CPUs.
 export CMAKE_ARGS ?= -DGGML_NATIVE=OFF -DGGML_AVX2=ON -DGGML_FMA=ON -DGGML_F16C=ON -DGGML_AVX512=OFF -DGGML_AMX_INT8=OFF -DGGML_AMX_TILE=OFF -DGGML_AMX_BF16=OFF
 
-$(STAMP): pyproject.toml
+# Exact versions (requirements.lock, `make lock` regenerates it); pyproject.toml keeps the ranges for
+# library users. The lock names torch's CPU build (2.13.0+cpu, on this machine's disk in /opt/wheels: a
+# bare `torch` pulls a multi-GB CUDA build).
+LOCK := requirements.lock
+TORCH_WHEELS ?= /opt/wheels
+$(STAMP): pyproject.toml $(LOCK)
 	@command -v $(PYTHON) >/dev/null || { echo "need $(PYTHON) (pybullet ships Linux wheels up to cp311)"; exit 1; }
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	# torch first, pinned: the CPU build on local disk (a bare `torch` pulls a multi-GB CUDA build)
-	$(PY) -m pip install --quiet torch==2.13.0
-	$(PY) -m pip install --quiet -e '.[dev]'
+	$(PY) -m pip install --quiet -r $(LOCK)
+	$(PY) -m pip install --quiet --no-deps -e .
 	touch $(STAMP)
+
+lock: $(STAMP) ## regenerate requirements.lock: the newest versions pyproject.toml's ranges admit (uv pip compile)
+	$(PY) -m pip install --quiet uv
+	{ sed -n '1,/^[^#]/{/^#/p}' $(LOCK); $(VENV)/bin/uv pip compile pyproject.toml --extra dev --python-version 3.11 \
+	  --python-platform x86_64-manylinux_2_28 --find-links $(TORCH_WHEELS) --no-header --no-annotate --quiet -o -; } > $(LOCK).new
+	mv $(LOCK).new $(LOCK)
 
 install: $(STAMP) chromium ## create .venv and install the package with its dev extra (and Debian's chromium)
 

@@ -9,6 +9,9 @@ median over repeats; the last line with --json is one JSON object.
 
 from __future__ import annotations
 
+import prompted_explore  # noqa: F401  (first: pins the CPU's numeric code paths before numpy/torch load, cpu_pin)
+
+# isort: split
 import argparse
 import json
 import os

@@ -23,6 +23,9 @@ many answers equal plain greedy decoding; with --json the last line is one JSON 
 
 from __future__ import annotations
 
+import prompted_explore  # noqa: F401  (first: pins the CPU's numeric code paths before numpy/torch load, cpu_pin)
+
+# isort: split
 import argparse
 import json
 import statistics

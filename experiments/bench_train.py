@@ -14,6 +14,9 @@ side-by-side figure of what GuidedSAC's bit-identical update saves.
 
 from __future__ import annotations
 
+import prompted_explore  # noqa: F401  (first: pins the CPU's numeric code paths before numpy/torch load, cpu_pin)
+
+# isort: split
 import argparse
 import json
 import statistics
@@ -57,7 +60,8 @@ def measure(setting: str, steps: int, seed: int) -> float:
         from stable_baselines3 import SAC
 
         model.train = SAC.train.__get__(model)
-        for opt in (model.actor.optimizer, model.critic.optimizer, model.ent_coef_optimizer):
+        # (ent_coef_optimizer is None at the default fixed temperature, algo.ent_coef)
+        for opt in (o for o in (model.actor.optimizer, model.critic.optimizer, model.ent_coef_optimizer) if o is not None):
             for group in opt.param_groups:
                 group["foreach"] = None  # torch's default: the per-tensor loop on CPU
     if proposer is not None and setting == "embedded":

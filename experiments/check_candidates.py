@@ -10,6 +10,9 @@ the first push candidate, and each grasp's yaw before it is wrapped into the jaw
 
 from __future__ import annotations
 
+import prompted_explore  # noqa: F401  (first: pins the CPU's numeric code paths before numpy/torch load, cpu_pin)
+
+# isort: split
 import argparse
 import json
 import math

@@ -23,6 +23,9 @@ non-terminal state, so the set is reproducible. Every answer is also counted by 
 
 from __future__ import annotations
 
+import prompted_explore  # noqa: F401  (first: pins the CPU's numeric code paths before numpy/torch load, cpu_pin)
+
+# isort: split
 import argparse
 import csv
 import json

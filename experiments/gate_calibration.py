@@ -16,6 +16,9 @@ The gate runs are the ones whose ``gate.low_level`` parameter names one of the g
 
 from __future__ import annotations
 
+import prompted_explore  # noqa: F401  (first: pins the CPU's numeric code paths before numpy/torch load, cpu_pin)
+
+# isort: split
 import argparse
 import json
 from pathlib import Path

@@ -13,6 +13,9 @@ policy after 30,000 steps, which kept training. This evaluates each ``low_level.
 
 from __future__ import annotations
 
+import prompted_explore  # noqa: F401  (first: pins the CPU's numeric code paths before numpy/torch load, cpu_pin)
+
+# isort: split
 import argparse
 import sys
 from pathlib import Path

@@ -5,6 +5,9 @@
 
 from __future__ import annotations
 
+import prompted_explore  # noqa: F401  (first: pins the CPU's numeric code paths before numpy/torch load, cpu_pin)
+
+# isort: split
 import argparse
 from dataclasses import replace
 from pathlib import Path

@@ -66,16 +66,23 @@ def fingerprint(client, result: dict) -> dict:
     }
 
 
-def run_all(tmp: Path) -> dict:
+def run_all(tmp: Path, shapes: list[str] | None = None, runtime: dict | None = None) -> dict:
+    """Every shape's fingerprint (or those in ``shapes``); ``runtime`` receives each run's ``runtime.*``
+    tags (the environment it ran in: run_environment), which the fingerprint leaves out."""
     import mlflow
 
     from prompted_explore.train import train
 
     out = {}
     for name, overrides in SHAPES.items():
+        if shapes is not None and name not in shapes:
+            continue
         over = [o.replace("{low_level}", str(tmp / "sac_then_gate" / "low_level.zip")) for o in overrides]
         result = train(_cfg(over, tmp, name))
-        out[name] = fingerprint(mlflow.tracking.MlflowClient(tracking_uri=f"sqlite:///{tmp}/mlflow.db"), result)
+        client = mlflow.tracking.MlflowClient(tracking_uri=f"sqlite:///{tmp}/mlflow.db")
+        out[name] = fingerprint(client, result)
+        if runtime is not None:
+            runtime[name] = {k: v for k, v in client.get_run(result["run_id"]).data.tags.items() if k.startswith("runtime.")}
     return out
 
 
@@ -84,11 +91,18 @@ if __name__ == "__main__":
 
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--write", action="store_true", help=f"rewrite {FILE.name}")
+    ap.add_argument("--shape", action="append", choices=sorted(SHAPES), help="only these shapes (repeatable)")
+    ap.add_argument("--out", type=Path, help="write the fingerprints to this file (stdout also carries the runs' lines)")
     args = ap.parse_args()
+    if args.write and args.shape:
+        ap.error("--write regenerates every shape")
+    runtime: dict = {}
     with tempfile.TemporaryDirectory() as d:
-        prints = run_all(Path(d))
+        prints = run_all(Path(d), args.shape, runtime)
     text = json.dumps(prints, indent=1, sort_keys=True) + "\n"
-    if args.write:
+    if args.out:
+        args.out.write_text(json.dumps({"fingerprints": prints, "runtime": runtime}, indent=1, sort_keys=True) + "\n")
+    elif args.write:
         FILE.write_text(text)
         print(f"wrote {FILE}")
     else:

@@ -7,6 +7,9 @@ centred grasps in a row, with the blocks those grasps moved. Run: ``python exper
 
 from __future__ import annotations
 
+import prompted_explore  # noqa: F401  (first: pins the CPU's numeric code paths before numpy/torch load, cpu_pin)
+
+# isort: split
 import sys
 
 import numpy as np
@@ -25,7 +28,7 @@ def centred_grasp() -> np.ndarray:
 def heuristic_episode(env: PushGraspEnv, seed: int, level: str) -> tuple[bool, int]:
     policy = heuristic_policy(env.encode_primitive)
     obs, info = env.reset(seed=seed, options={"occlusion": level})
-    for t in range(env.cfg.task.max_primitives):
+    for t in range(env.cfg.task.max_primitives):  # noqa: B007 - t is the episode's length after the loop
         obs, _, term, trunc, info = env.step(policy(obs, info))
         if term or trunc:
             break

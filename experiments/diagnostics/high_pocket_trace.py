@@ -9,6 +9,9 @@ moved by more than 1 cm. Run: ``python experiments/diagnostics/high_pocket_trace
 
 from __future__ import annotations
 
+import prompted_explore  # noqa: F401  (first: pins the CPU's numeric code paths before numpy/torch load, cpu_pin)
+
+# isort: split
 import collections
 import sys
 

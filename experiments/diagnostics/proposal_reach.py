@@ -13,9 +13,11 @@ pose it was made for), per primitive and per head component. No simulation, no L
 
 from __future__ import annotations
 
+import prompted_explore  # noqa: F401  (first: pins the CPU's numeric code paths before numpy/torch load, cpu_pin)
+
+# isort: split
 import argparse
 import json
-import subprocess
 import sys
 import time
 from collections import Counter
@@ -25,6 +27,7 @@ import yaml
 
 from prompted_explore.envs.action_frame import ActionFrame, ActionFrameConfig, TargetPose
 from prompted_explore.envs.primitive_schema import Primitive
+from prompted_explore.run_environment import write_meta
 
 ROOT = Path(__file__).resolve().parents[2]
 HEADS = {"grasp": ("x offset", "y offset", "z", "yaw"),
@@ -102,13 +105,9 @@ def main(argv: list[str] | None = None) -> None:
     args.out.mkdir(parents=True, exist_ok=True)
     table = to_markdown(per_file)
     (args.out / "proposal_reach.md").write_text(table)
-    commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
-    (args.out / "meta.json").write_text(json.dumps({
-        "command": "python experiments/diagnostics/proposal_reach.py " + " ".join(sys.argv[1:] if argv is None else argv),
-        "commit": commit, "env_config": str(args.env_config), "wall_time_s": round(time.time() - t0, 1),
-        "unreadable_lines": unreadable,
-        "results": {k: {p: {**r, "components": dict(r["components"])} for p, r in v.items()} for k, v in per_file.items()},
-    }, indent=1))
+    write_meta(args.out, "python experiments/diagnostics/proposal_reach.py " + " ".join(sys.argv[1:] if argv is None else argv),
+               ROOT, env_config=str(args.env_config), wall_time_s=round(time.time() - t0, 1), unreadable_lines=unreadable,
+               results={k: {p: {**r, "components": dict(r["components"])} for p, r in v.items()} for k, v in per_file.items()})
     print(table)
 
 

@@ -12,9 +12,10 @@ clearing push on the same scenes is the reference. No learning, no LLM.
 
 from __future__ import annotations
 
+import prompted_explore  # noqa: F401  (first: pins the CPU's numeric code paths before numpy/torch load, cpu_pin)
+
+# isort: split
 import argparse
-import json
-import subprocess
 import sys
 import time
 from pathlib import Path
@@ -23,6 +24,7 @@ import numpy as np
 
 from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.guidance.heuristic import push_candidates
+from prompted_explore.run_environment import write_meta
 
 SETTINGS = {
     "offset, world direction (env=push_grasp_offset)": {"frame": "target", "push_start": "offset"},
@@ -74,10 +76,8 @@ def main(argv: list[str] | None = None) -> None:
     if args.out:
         args.out.mkdir(parents=True, exist_ok=True)
         (args.out / "push_reach.md").write_text(text + "\n")
-        commit = subprocess.run(["git", "rev-parse", "HEAD"], capture_output=True, text=True, cwd=Path(__file__).parent).stdout.strip()
-        meta = {"command": "python " + " ".join(sys.argv), "commit": commit,
-                "wall_time_s": round(time.perf_counter() - started, 1), "results": rows}
-        (args.out / "meta.json").write_text(json.dumps(meta, indent=1) + "\n")
+        write_meta(args.out, "python " + " ".join(sys.argv), Path(__file__).parent,
+                   wall_time_s=round(time.perf_counter() - started, 1), results=rows)
 
 
 if __name__ == "__main__":

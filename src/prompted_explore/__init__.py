@@ -1,6 +1,11 @@
 """prompted-explore: training-time-only LLM proposals for pushing-grasping policies."""
 
-import gymnasium as gym
+# First, before numpy or torch load: one numeric code path on every x86-64 CPU (cpu_pin).
+from prompted_explore import cpu_pin
+
+cpu_pin.apply()
+
+import gymnasium as gym  # noqa: E402
 
 __version__ = "0.1.0"
 

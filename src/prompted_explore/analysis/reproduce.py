@@ -38,6 +38,7 @@ from prompted_explore.analysis.curves import (
 from prompted_explore.analysis.grasp_bias import grasp_bias_table, write_grasp_bias
 from prompted_explore.analysis.grasp_bias import to_markdown as grasp_bias_md
 from prompted_explore.analysis.table import TABLE_I, load_runs, table_one, to_markdown, write_table
+from prompted_explore.run_environment import write_meta
 from prompted_explore.tracking.mlflow_store import configured_tracking_uri, masked_uri
 
 ROOT = Path(__file__).resolve().parents[3]
@@ -215,13 +216,10 @@ def main(argv=None) -> int:
         launch(missing, profile, args.overrides, args.tracking_uri, args.n_jobs, args.runs_dir)
     out = args.out or ROOT / "experiments" / "results" / args.profile
     build_outputs(args.tracking_uri, args.experiment, jobs, planned, out, f"{args.profile} profile")
-    commit = subprocess.run(["git", "rev-parse", "HEAD"], cwd=ROOT, capture_output=True, text=True).stdout.strip()
-    (out / "meta.json").write_text(json.dumps({
-        "command": "python -m prompted_explore.analysis.reproduce " + masked_uri(" ".join(argv if argv is not None else sys.argv[1:])),
-        "commit": commit, "profile": args.profile, "parts": args.parts, "seeds": profile["seeds"],
-        "planned_runs": len(planned), "launched": [] if args.build_only else [list(m) for m in missing],
-        "missing": [list(m) for m in missing] if args.build_only else [],
-        "wall_time_s": round(time.time() - t0, 1)}, indent=1))
+    write_meta(out, "python -m prompted_explore.analysis.reproduce " + masked_uri(" ".join(argv if argv is not None else sys.argv[1:])),
+               ROOT, profile=args.profile, parts=args.parts, seeds=profile["seeds"], planned_runs=len(planned),
+               launched=[] if args.build_only else [list(m) for m in missing],
+               missing=[list(m) for m in missing] if args.build_only else [], wall_time_s=round(time.time() - t0, 1))
     print((out / "summary.md").read_text())
     return 0
 

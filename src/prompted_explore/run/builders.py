@@ -3,7 +3,6 @@ guidance mixer and its proposer, the guided SAC, a given low level, and SB3's lo
 
 from __future__ import annotations
 
-import subprocess
 from pathlib import Path
 
 import torch
@@ -86,9 +85,3 @@ def attach_mlflow_logger(model, step_offset: int = 0) -> None:
     the model's own timestep: ``step_offset`` makes the gate's PPO log at the method's env steps."""
     model.set_logger(Logger(folder=None, output_formats=[MLflowOutputFormat(step_offset)]))
 
-
-def git_commit(root: str) -> str:
-    try:
-        return subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True, check=True).stdout.strip()
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"

@@ -17,11 +17,13 @@ from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf
 
+from prompted_explore import cpu_pin
 from prompted_explore.agents.callbacks import Monitoring
 from prompted_explore.agents.checkpoint import read_checkpoint, replay_metrics, rewind_proposals, write_checkpoint
 from prompted_explore.agents.low_level_snapshot import PROPOSALS, find_snapshot, sac_phase_key
 from prompted_explore.agents.run_state import RunState
-from prompted_explore.run.builders import build_env, build_mixer, git_commit
+from prompted_explore.run.builders import build_env, build_mixer
+from prompted_explore.run_environment import TAG_PREFIX, as_tags, git_commit
 from prompted_explore.run_identity import VOLATILE, check_resume, config_hash, resume_wanted, write_identity
 from prompted_explore.tracking.metric_buffer import BUFFER
 from prompted_explore.tracking.mlflow_store import (
@@ -138,6 +140,18 @@ def _record_start(cfg: DictConfig, out: Path, tags: dict) -> None:
         mlflow.log_artifact(str(overrides))
 
 
+def _check_environment_on_resume(run_id: str, now: dict[str, str]) -> None:
+    """A resumed run continues under the environment it started in, or says what changed: its first
+    segment's ``runtime.*`` tags stay; the differences are logged and tagged ``runtime_resumed.*``."""
+    mlflow = import_mlflow()
+    was = {k: v for k, v in mlflow.get_run(run_id).data.tags.items() if k.startswith(TAG_PREFIX)}
+    changed = {k: v for k, v in now.items() if k in was and was[k] != v}
+    if changed:
+        log.warning("run %s resumes in another environment: %s", run_id,
+                    ", ".join(f"{k}: {was[k]} -> {v}" for k, v in changed.items()))
+        mlflow.set_tags({"runtime_resumed." + k[len(TAG_PREFIX):]: v for k, v in changed.items()})
+
+
 def _lost_message(cfg: DictConfig, out: Path, run_id: str, err: BaseException) -> str:
     """What a user needs when the server dropped: where the unsent metrics are, and the command."""
     state = read_checkpoint(out / "checkpoint") if cfg.budget.checkpoint_every > 0 else None
@@ -184,6 +198,7 @@ def open_run(cfg: DictConfig) -> Iterator[RunContext]:
     build what the phases share; close the envs and end the MLflow run at the end. A tracking server
     that does not answer fails before anything else (``prepare_store``); one that stops answering
     mid-run ends the run with ``TrackingServerLost`` (see ``_mlflow_run``, tracking.metric_buffer)."""
+    cpu_pin.verify()  # torch and numpy on the pinned code paths, or no run at all
     exp_id = prepare_store(cfg.logger.tracking_uri, cfg.logger.experiment)
     out = Path(cfg.paths.output_dir)
     out.mkdir(parents=True, exist_ok=True)
@@ -196,9 +211,11 @@ def open_run(cfg: DictConfig) -> Iterator[RunContext]:
         tags["mlflow.parentRunId"] = os.environ[PARENT_ENV]  # a job of a sweep: child of its parent run
     start = {"run_id": resumed.run_id} if resumed else {"experiment_id": exp_id, "run_name": cfg.run_name}
     with _mlflow_run(cfg, out, start) as run:
+        runtime = as_tags()
         if resumed is None:
-            _record_start(cfg, out, tags)
+            _record_start(cfg, out, {**tags, **runtime})
         else:
+            _check_environment_on_resume(run.info.run_id, runtime)
             replay_metrics(out / "checkpoint")
         eval_env = build_env(cfg, training=False)
         mixer, proposer = build_mixer(cfg, out)

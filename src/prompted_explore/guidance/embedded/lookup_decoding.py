@@ -94,6 +94,8 @@ class LookupGenerator:
         self.n_vocab = llm.n_vocab()
         self.passes = 0  # forward passes and logits rows, for the benchmark
         self.rows = 0
+        self.keep_first_logits = False  # tests and benchmarks: keep a copy of each call's first logits row
+        self.first_logits: np.ndarray | None = None
 
     def invalidate(self) -> None:
         self.cached = []
@@ -161,24 +163,50 @@ class LookupGenerator:
                 return draft[:i]
         return draft
 
-    def generate(self, prompt: str, max_tokens: int, stop: str = "\n") -> tuple[str, int, int]:
-        """Greedy continuation of ``prompt`` up to ``stop`` (excluded); returns (text, n_prompt, n_out)."""
+    def _prefix(self, tokens: list[int], static: str) -> int:
+        """Make the KV cache hold exactly the static prefix's tokens, evaluated alone from position 0;
+        return how many. Only that prefix is ever reused: llama.cpp's rounding depends on how a
+        sequence was split into passes, so a KV prefix left by whichever prompt came before (the
+        longest common prefix) made an answer depend on the calls before it (measured: first-pass
+        logits up to 0.9 apart, so warm and cold proposal caches gave other runs). A static prefix
+        whose tokens are not a prefix of the prompt's (a merge across the boundary) is not used: the
+        whole prompt is evaluated from position 0, which is as deterministic, only slower."""
+        fixed = self.vocab.tokenize(static.encode("utf-8"), add_bos=True, special=False) if static else []
+        if len(fixed) >= len(tokens) or tokens[: len(fixed)] != fixed:
+            fixed = []
+        if not fixed or self.cached != fixed:  # (another generator may share this context: clear it)
+            self.llm._ctx.kv_cache_seq_rm(-1, 0, -1)
+            self.cached = []
+            if fixed:
+                self._decode(fixed, 0, n_logits=1)
+                self.cached = fixed
+        return len(fixed)
+
+    def generate(self, prompt: str, max_tokens: int, stop: str = "\n", static: str = "") -> tuple[str, int, int]:
+        """Greedy continuation of ``prompt`` up to ``stop`` (excluded); returns (text, n_prompt, n_out).
+        ``static``: the prompt's opening that every call shares (the system text and examples), kept in
+        the KV cache between calls; the answer is a function of (prompt, static) alone."""
         llm = self.llm
         vocab = self.vocab
         stop_b = stop.encode()
         eos = vocab.token_eos()
         tokens = vocab.tokenize(prompt.encode("utf-8"), add_bos=True, special=False)
-        common = 0
-        for a, b in zip(self.cached, tokens):
-            if a != b:
-                break
-            common += 1
-        common = min(common, len(tokens) - 1)  # re-evaluate at least the last token for its logits
-        llm._ctx.kv_cache_seq_rm(-1, common, -1)
+        common = self._prefix(tokens, static)
+        try:
+            out = self._continue(tokens, common, max_tokens, stop_b, eos)
+        finally:
+            llm._ctx.kv_cache_seq_rm(-1, common, -1)  # the KV cache keeps the static prefix only (see _prefix)
+        return vocab.detokenize(out).decode("utf-8", errors="ignore"), len(tokens), len(out)
+
+    def _continue(self, tokens: list[int], common: int, max_tokens: int, stop_b: bytes, eos: int) -> list[int]:
+        """The drafting loop from position ``common`` (the KV cache holds the tokens before it)."""
+        llm, vocab = self.llm, self.vocab
         ctx = list(tokens)
         out: list[int] = []
         draft = self._until_stop(self._opening(ctx), stop_b)[:max_tokens]
         logits = self._decode(tokens[common:] + draft, common, n_logits=len(draft) + 1)
+        if self.keep_first_logits:
+            self.first_logits = logits[0].copy()
         pos = len(tokens)  # tokens before the draft; the KV cache holds them and the draft
         while True:
             accepted = 0
@@ -199,5 +227,4 @@ class LookupGenerator:
             draft = self._until_stop(self._draft(ctx), stop_b)[: max_tokens - len(out)]
             logits = self._decode([nxt, *draft], pos, n_logits=len(draft) + 1)
             pos += 1
-        self.cached = ctx[:pos]
-        return vocab.detokenize(out).decode("utf-8", errors="ignore"), len(tokens), len(out)
+        return out

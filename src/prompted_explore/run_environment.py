@@ -1,0 +1,59 @@
+"""What a result was computed with: the package versions that decide its numbers, the CPU and the
+numeric code paths in force (``cpu_pin``). Every MLflow run carries it as ``runtime.*`` tags and every
+results folder's ``meta.json`` as ``environment``, so two numbers that differ can be told apart by
+what they ran on, not guessed at."""
+
+from __future__ import annotations
+
+import json
+import platform
+import subprocess
+from datetime import UTC, datetime
+from importlib import metadata
+from pathlib import Path
+
+from prompted_explore import cpu_pin
+
+# the distributions whose version changes a run's numbers or how it is recorded
+PACKAGES = ("torch", "stable-baselines3", "gymnasium", "pybullet", "numpy", "llama-cpp-python", "litellm", "mlflow",
+            "hydra-core", "scipy")
+TAG_PREFIX = "runtime."
+
+
+def package_versions() -> dict[str, str]:
+    out = {}
+    for name in PACKAGES:
+        try:
+            out[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            out[name] = "not installed"
+    return out
+
+
+def environment() -> dict[str, str]:
+    """Flat string map: python, platform, each package's version, the CPU and its pinned code paths."""
+    return {"python": platform.python_version(), "platform": platform.platform(),
+            **{f"version.{k}": v for k, v in package_versions().items()}, **cpu_pin.in_force()}
+
+
+def as_tags(env: dict[str, str] | None = None) -> dict[str, str]:
+    return {TAG_PREFIX + k: v for k, v in (env or environment()).items()}
+
+
+def git_commit(root: str | Path) -> str:
+    try:
+        return subprocess.run(["git", "rev-parse", "HEAD"], cwd=root, capture_output=True, text=True,
+                              check=True).stdout.strip()
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def write_meta(folder: Path, command: str, root: str | Path, **fields) -> Path:
+    """A results folder's ``meta.json``: the command, the commit it ran at, the date, ``fields`` (wall
+    time, seeds, results ...) and the environment it ran in."""
+    folder.mkdir(parents=True, exist_ok=True)
+    meta = {"command": command, "commit": git_commit(root), "date": datetime.now(UTC).isoformat(timespec="seconds"),
+            **fields, "environment": environment()}
+    path = folder / "meta.json"
+    path.write_text(json.dumps(meta, indent=1) + "\n")
+    return path

@@ -1,0 +1,109 @@
+"""The CPU pin (``cpu_pin``) holds: whatever kernel family the caller asks torch for, a run computes
+on the pinned one and gives the same metrics; without the pin torch follows the caller (so the
+equality is the pin's doing, not this CPU's); a library loaded before the pin fails the run."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from prompted_explore import cpu_pin
+from prompted_explore.run_environment import PACKAGES, environment, write_meta
+
+TESTS = Path(__file__).resolve().parent
+
+
+def _cpu_flags() -> set[str]:
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("flags"):
+                return set(line.split(":", 1)[1].split())
+    except OSError:
+        pass
+    return set()
+
+
+def supported_capabilities() -> list[str]:
+    """The ATEN_CPU_CAPABILITY values this CPU can run (torch's AVX512 family needs F, BW, VL and DQ)."""
+    flags, caps = _cpu_flags(), ["default"]
+    if {"avx2", "fma"} <= flags:
+        caps.append("avx2")
+    if {"avx512f", "avx512bw", "avx512vl", "avx512dq"} <= flags:
+        caps.append("avx512")
+    return caps
+
+
+def _env(**extra: str) -> dict[str, str]:
+    env = {k: v for k, v in os.environ.items() if k not in cpu_pin.PIN and k != cpu_pin.PIN_SWITCH}
+    return {**env, **extra}
+
+
+def _python(code: str, **env: str) -> str:
+    done = subprocess.run([sys.executable, "-c", code], env=_env(**env), capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-3000:]
+    return done.stdout.strip().splitlines()[-1]
+
+
+def test_this_process_runs_the_pinned_code_paths():
+    import torch
+
+    assert cpu_pin.enabled()
+    assert {k: os.environ[k] for k in cpu_pin.PIN} == cpu_pin.PIN
+    assert torch.backends.cpu.get_cpu_capability() == "DEFAULT"
+    assert cpu_pin._numpy_features_left() == []
+    cpu_pin.verify()  # raises if not
+
+
+def test_unpinned_torch_follows_the_caller():
+    """The control: with the pin off, the caller's ATEN_CPU_CAPABILITY is what torch runs."""
+    caps = supported_capabilities()
+    if len(caps) < 2:
+        pytest.skip("this CPU has one torch kernel family only")
+    code = "import prompted_explore, torch; print(torch.backends.cpu.get_cpu_capability())"
+    assert _python(code, ATEN_CPU_CAPABILITY=caps[-1], **{cpu_pin.PIN_SWITCH: "off"}) == caps[-1].upper()
+    assert _python(code, ATEN_CPU_CAPABILITY=caps[-1]) == "DEFAULT"
+
+
+def test_numpy_loaded_before_the_pin_fails_verify():
+    code = ("import numpy, prompted_explore\nfrom prompted_explore import cpu_pin\n"
+            "try:\n    cpu_pin.verify()\nexcept cpu_pin.CpuPinError as e:\n    print('refused:', e)\n"
+            "else:\n    print('left:', cpu_pin._numpy_features_left())")
+    out = _python(code)
+    if out == "left: []":
+        pytest.skip("numpy has no SIMD variant above its baseline on this CPU")
+    assert out.startswith("refused: numpy runs its") and "Import prompted_explore before numpy" in out, out
+
+
+def test_the_same_run_under_every_kernel_family_the_caller_sets(tmp_path):
+    """The fingerprint shape ``guided_sac`` (240 env steps: SAC updates, evaluations, the heuristic
+    guide) under each ATEN_CPU_CAPABILITY this CPU supports, set in the caller's environment: the
+    same metrics, metric for metric, and torch on the DEFAULT family in each."""
+    results = {}
+    for cap in supported_capabilities():
+        out = tmp_path / f"{cap}.json"
+        done = subprocess.run([sys.executable, str(TESTS / "run_fingerprint.py"), "--shape", "guided_sac", "--out", str(out)],
+                              env=_env(ATEN_CPU_CAPABILITY=cap), capture_output=True, text=True, timeout=600, cwd=tmp_path)
+        assert done.returncode == 0, done.stderr[-3000:]
+        got = json.loads(out.read_text())
+        assert got["runtime"]["guided_sac"]["runtime.torch_cpu_capability"] == "DEFAULT", cap
+        results[cap] = got["fingerprints"]["guided_sac"]
+    first = next(iter(results.values()))
+    assert first["metrics"]["eval/success_rate"], "the shape logged no evaluation"
+    for cap, got in results.items():
+        assert got == first, f"ATEN_CPU_CAPABILITY={cap} gave other metrics than {next(iter(results))}"
+    want = json.loads((TESTS / "fingerprints.json").read_text())["guided_sac"]
+    assert first == want, "the pinned run differs from the committed fingerprint"
+
+
+def test_the_environment_names_versions_cpu_and_code_paths(tmp_path):
+    env = environment()
+    for name in PACKAGES:
+        assert env[f"version.{name}"] not in ("", "not installed"), name
+    assert env["torch_cpu_capability"] == "DEFAULT" and env["cpu_pin"] == "on"
+    assert env["cpu_model"] and env["env.MKL_CBWR"] == "COMPATIBLE"
+    meta = json.loads(write_meta(tmp_path / "res", "python x.py", TESTS, wall_time_s=1.0).read_text())
+    assert meta["command"] == "python x.py" and meta["wall_time_s"] == 1.0 and len(meta["commit"]) == 40
+    assert meta["environment"]["version.torch"].startswith("2.") and meta["date"].startswith("20")
