@@ -1,10 +1,11 @@
-"""What the CPU pin (``prompted_explore.cpu_pin``) costs: ``bench_train.py`` pinned and unpinned
-(``PROMPTED_EXPLORE_CPU_PIN=off``: torch, MKL, oneDNN and numpy pick their own code paths), in
-separate processes (the pin acts before torch loads), alternating so a slow spell hits both.
+"""What the CPU pin (``prompted_explore.cpu_pin``) costs: ``bench_train.py`` under each pin level
+(``PROMPTED_EXPLORE_CPU_PIN=avx2|strict|off``; off: torch, MKL, oneDNN and numpy pick their own code
+paths), each in its own process (the pin acts before torch loads), levels alternating within a round so
+a slow spell of the machine hits all of them.
 
-    python experiments/bench_cpu_pin.py [--rounds 3] [--steps 400] [--settings off heuristic] [--out DIR]
+    python experiments/bench_cpu_pin.py [--rounds 3] [--steps 400] [--settings off heuristic] [--levels avx2 strict off] [--out DIR]
 
-Prints each round's env steps/s, the medians and the ratio unpinned / pinned per setting.
+Prints each round's env steps/s, the medians and each level's ratio to ``off`` per setting.
 """
 
 from __future__ import annotations
@@ -21,15 +22,15 @@ import sys
 import time
 from pathlib import Path
 
-from prompted_explore.cpu_pin import PIN, PIN_SWITCH
+from prompted_explore.cpu_pin import PIN_SWITCH, VARIABLES
 from prompted_explore.run_environment import write_meta
 
 HERE = Path(__file__).resolve().parent
 
 
-def one(pinned: bool, steps: int, settings: list[str]) -> dict[str, float]:
-    env = {k: v for k, v in os.environ.items() if k not in PIN}  # unpinned: the libraries' own defaults
-    env[PIN_SWITCH] = "on" if pinned else "off"
+def one(level: str, steps: int, settings: list[str]) -> dict[str, float]:
+    env = {k: v for k, v in os.environ.items() if k not in VARIABLES}  # off: the libraries' own defaults
+    env[PIN_SWITCH] = level
     done = subprocess.run([sys.executable, str(HERE / "bench_train.py"), "--steps", str(steps), "--repeats", "1",
                            "--settings", *settings, "--json"], env=env, capture_output=True, text=True, check=True)
     result = json.loads(done.stdout.strip().splitlines()[-1])
@@ -41,22 +42,26 @@ def main() -> None:
     ap.add_argument("--rounds", type=int, default=3)
     ap.add_argument("--steps", type=int, default=400)
     ap.add_argument("--settings", nargs="+", default=["off", "heuristic"])
+    ap.add_argument("--levels", nargs="+", default=["avx2", "strict", "off"], choices=["avx2", "strict", "off"])
     ap.add_argument("--out", type=Path, help="write bench_cpu_pin.json and meta.json here")
     args = ap.parse_args()
     t0 = time.time()
-    runs: dict[str, dict[str, list[float]]] = {"pinned": {}, "unpinned": {}}
+    runs: dict[str, dict[str, list[float]]] = {lv: {} for lv in args.levels}
     for _ in range(args.rounds):
-        for label, pinned in (("pinned", True), ("unpinned", False)):
-            for s, rate in one(pinned, args.steps, args.settings).items():
-                runs[label].setdefault(s, []).append(rate)
-    print(f"| setting | pinned env steps/s (median of {args.rounds}) | unpinned | unpinned / pinned |")
-    print("|---|---|---|---|")
+        for lv in args.levels:
+            for s, rate in one(lv, args.steps, args.settings).items():
+                runs[lv].setdefault(s, []).append(rate)
+    base = "off" if "off" in args.levels else args.levels[0]
+    print("| setting | " + " | ".join(f"{lv}: env steps/s, median of {args.rounds} (runs)" for lv in args.levels)
+          + " | " + " | ".join(f"{lv} / {base}" for lv in args.levels if lv != base) + " |")
+    print("|---" * (1 + 2 * len(args.levels) - 1) + "|")
     summary = {}
     for s in args.settings:
-        p, u = statistics.median(runs["pinned"][s]), statistics.median(runs["unpinned"][s])
-        summary[s] = {"pinned": p, "unpinned": u, "ratio_unpinned_over_pinned": u / p}
-        print(f"| {s} | {p:.1f} ({', '.join(f'{r:.1f}' for r in runs['pinned'][s])}) "
-              f"| {u:.1f} ({', '.join(f'{r:.1f}' for r in runs['unpinned'][s])}) | {u / p:.3f} |")
+        med = {lv: statistics.median(runs[lv][s]) for lv in args.levels}
+        summary[s] = {"median": med, "ratio_to_" + base: {lv: med[lv] / med[base] for lv in args.levels}}
+        cells = [f"{med[lv]:.1f} ({', '.join(f'{r:.1f}' for r in runs[lv][s])})" for lv in args.levels]
+        ratios = [f"{med[lv] / med[base]:.3f}" for lv in args.levels if lv != base]
+        print(f"| {s} | " + " | ".join(cells + ratios) + " |")
     if args.out:
         args.out.mkdir(parents=True, exist_ok=True)
         (args.out / "bench_cpu_pin.json").write_text(json.dumps({"runs": runs, "summary": summary}, indent=1) + "\n")

@@ -37,7 +37,7 @@ def supported_capabilities() -> list[str]:
 
 
 def _env(**extra: str) -> dict[str, str]:
-    env = {k: v for k, v in os.environ.items() if k not in cpu_pin.PIN and k != cpu_pin.PIN_SWITCH}
+    env = {k: v for k, v in os.environ.items() if k not in cpu_pin.VARIABLES and k != cpu_pin.PIN_SWITCH}
     return {**env, **extra}
 
 
@@ -50,9 +50,10 @@ def _python(code: str, **env: str) -> str:
 def test_this_process_runs_the_pinned_code_paths():
     import torch
 
-    assert cpu_pin.enabled()
-    assert {k: os.environ[k] for k in cpu_pin.PIN} == cpu_pin.PIN
-    assert torch.backends.cpu.get_cpu_capability() == "DEFAULT"
+    if not cpu_pin.enabled():
+        pytest.skip(f"the suite runs with {cpu_pin.PIN_SWITCH}=off")
+    assert {k: os.environ[k] for k in cpu_pin.VARIABLES} == cpu_pin.pin()
+    assert torch.backends.cpu.get_cpu_capability() == cpu_pin.pin()["ATEN_CPU_CAPABILITY"].upper()
     assert cpu_pin._numpy_features_left() == []
     cpu_pin.verify()  # raises if not
 
@@ -60,11 +61,18 @@ def test_this_process_runs_the_pinned_code_paths():
 def test_unpinned_torch_follows_the_caller():
     """The control: with the pin off, the caller's ATEN_CPU_CAPABILITY is what torch runs."""
     caps = supported_capabilities()
-    if len(caps) < 2:
-        pytest.skip("this CPU has one torch kernel family only")
+    if "avx2" not in caps:
+        pytest.skip("this CPU has no AVX2: one torch kernel family only")
     code = "import prompted_explore, torch; print(torch.backends.cpu.get_cpu_capability())"
-    assert _python(code, ATEN_CPU_CAPABILITY=caps[-1], **{cpu_pin.PIN_SWITCH: "off"}) == caps[-1].upper()
-    assert _python(code, ATEN_CPU_CAPABILITY=caps[-1]) == "DEFAULT"
+    assert _python(code, ATEN_CPU_CAPABILITY="default", **{cpu_pin.PIN_SWITCH: "off"}) == "DEFAULT"
+    assert _python(code, ATEN_CPU_CAPABILITY="default") == "AVX2"
+    assert _python(code, ATEN_CPU_CAPABILITY=caps[-1], **{cpu_pin.PIN_SWITCH: "strict"}) == "DEFAULT"
+
+
+def test_an_unknown_level_fails_with_the_choices():
+    done = subprocess.run([sys.executable, "-c", "import prompted_explore"], env=_env(**{cpu_pin.PIN_SWITCH: "avx9"}),
+                          capture_output=True, text=True, timeout=120)
+    assert done.returncode != 0 and "avx9" in done.stderr and "strict" in done.stderr
 
 
 def test_numpy_loaded_before_the_pin_fails_verify():
@@ -77,33 +85,44 @@ def test_numpy_loaded_before_the_pin_fails_verify():
     assert out.startswith("refused: numpy runs its") and "Import prompted_explore before numpy" in out, out
 
 
-def test_the_same_run_under_every_kernel_family_the_caller_sets(tmp_path):
+def _fingerprint_under(tmp_path, cap: str, level: str) -> dict:
+    out = tmp_path / f"{level}_{cap}.json"
+    done = subprocess.run([sys.executable, str(TESTS / "run_fingerprint.py"), "--shape", "guided_sac", "--out", str(out)],
+                          env=_env(ATEN_CPU_CAPABILITY=cap, **{cpu_pin.PIN_SWITCH: level}), capture_output=True,
+                          text=True, timeout=600, cwd=tmp_path)
+    assert done.returncode == 0, done.stderr[-3000:]
+    got = json.loads(out.read_text())
+    runtime = got["runtime"]["guided_sac"]
+    assert runtime["runtime.cpu_pin"] == level, cap
+    assert runtime["runtime.torch_cpu_capability"] == cpu_pin.LEVELS[level]["ATEN_CPU_CAPABILITY"].upper(), cap
+    return got["fingerprints"]["guided_sac"]
+
+
+@pytest.mark.parametrize("level", ["avx2", "strict"])
+def test_the_same_run_under_every_kernel_family_the_caller_sets(tmp_path, level):
     """The fingerprint shape ``guided_sac`` (240 env steps: SAC updates, evaluations, the heuristic
-    guide) under each ATEN_CPU_CAPABILITY this CPU supports, set in the caller's environment: the
-    same metrics, metric for metric, and torch on the DEFAULT family in each."""
-    results = {}
-    for cap in supported_capabilities():
-        out = tmp_path / f"{cap}.json"
-        done = subprocess.run([sys.executable, str(TESTS / "run_fingerprint.py"), "--shape", "guided_sac", "--out", str(out)],
-                              env=_env(ATEN_CPU_CAPABILITY=cap), capture_output=True, text=True, timeout=600, cwd=tmp_path)
-        assert done.returncode == 0, done.stderr[-3000:]
-        got = json.loads(out.read_text())
-        assert got["runtime"]["guided_sac"]["runtime.torch_cpu_capability"] == "DEFAULT", cap
-        results[cap] = got["fingerprints"]["guided_sac"]
+    guide) under each ATEN_CPU_CAPABILITY this CPU supports, set in the caller's environment: the same
+    metrics, metric for metric, with torch on the level's family in each; at the default level, equal to
+    the committed fingerprint."""
+    caps = [c for c in supported_capabilities() if level == "strict" or c != "default"]  # avx2 needs AVX2
+    results = {cap: _fingerprint_under(tmp_path, cap, level) for cap in caps}
     first = next(iter(results.values()))
     assert first["metrics"]["eval/success_rate"], "the shape logged no evaluation"
     for cap, got in results.items():
-        assert got == first, f"ATEN_CPU_CAPABILITY={cap} gave other metrics than {next(iter(results))}"
-    want = json.loads((TESTS / "fingerprints.json").read_text())["guided_sac"]
-    assert first == want, "the pinned run differs from the committed fingerprint"
+        assert got == first, f"ATEN_CPU_CAPABILITY={cap} gave other metrics than {caps[0]} under the {level} pin"
+    if level == cpu_pin.DEFAULT_LEVEL:
+        want = json.loads((TESTS / "fingerprints.json").read_text())["guided_sac"]
+        assert first == want, "the pinned run differs from the committed fingerprint"
 
 
 def test_the_environment_names_versions_cpu_and_code_paths(tmp_path):
     env = environment()
     for name in PACKAGES:
         assert env[f"version.{name}"] not in ("", "not installed"), name
-    assert env["torch_cpu_capability"] == "DEFAULT" and env["cpu_pin"] == "on"
-    assert env["cpu_model"] and env["env.MKL_CBWR"] == "COMPATIBLE"
+    assert env["cpu_pin"] == cpu_pin.level() and env["cpu_model"]
+    if cpu_pin.enabled():
+        assert env["torch_cpu_capability"] == cpu_pin.pin()["ATEN_CPU_CAPABILITY"].upper()
+        assert env["env.MKL_CBWR"] == cpu_pin.pin()["MKL_CBWR"]
     meta = json.loads(write_meta(tmp_path / "res", "python x.py", TESTS, wall_time_s=1.0).read_text())
     assert meta["command"] == "python x.py" and meta["wall_time_s"] == 1.0 and len(meta["commit"]) == 40
     assert meta["environment"]["version.torch"].startswith("2.") and meta["date"].startswith("20")

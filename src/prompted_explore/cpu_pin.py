@@ -1,26 +1,33 @@
-"""One numeric code path on every x86-64 CPU, chosen before torch or numpy pick their own.
+"""One numeric code path per CPU level, chosen before torch or numpy pick their own.
 
-torch, MKL, oneDNN and numpy each dispatch on the CPU they find: torch's ATen kernels come in a
-``DEFAULT`` / ``AVX2`` / ``AVX512`` family, MKL's GEMM in per-ISA branches, numpy's ufuncs in SIMD
-variants (its AVX-512 sin/cos/exp are other code than its baseline ones). Each family rounds
-differently, and SAC on a chaotic physics simulator turns a last-bit difference into another run:
-measured on an AMD EPYC (AVX2), the same fingerprint shape gave success 0.667 / 2.0 steps with
-``ATEN_CPU_CAPABILITY=avx2`` and 0.333 / 1.0 with ``default`` (issue 24). So the package pins every
-such choice to the one every x86-64 CPU has, at its first import (``prompted_explore/__init__`` runs
-``apply`` before it imports anything else), and writes the settings into ``os.environ``, so that every
-process started from here (joblib/loky workers, submitit jobs, subprocesses) inherits them.
+torch, MKL, oneDNN, numpy and numpy's OpenBLAS each dispatch on the CPU they find: torch's ATen kernels
+come in a ``DEFAULT`` / ``AVX2`` / ``AVX512`` family, MKL's GEMM in per-ISA branches, numpy's ufuncs in
+SIMD variants, OpenBLAS in per-microarchitecture kernel sets. Each rounds differently, and SAC on a
+chaotic physics simulator turns a last-bit difference into another run: on an AMD EPYC (AVX2) the same
+fingerprint shape gave success 0.667 / 2.0 steps with ``ATEN_CPU_CAPABILITY=avx2`` and 0.333 / 1.0 with
+``default`` (issue 24). So the package pins every such choice at its first import
+(``prompted_explore/__init__`` runs ``apply`` before it imports anything else) and writes the settings
+into ``os.environ``, so that every process started from here (joblib/loky workers, submitit jobs,
+subprocesses) inherits them. The pin is *forced*: a value the caller set is replaced, since that value
+is what would make two machines differ.
 
-The pin is *forced*: a value the caller set is replaced, since that value is what would make two
-machines differ. ``PROMPTED_EXPLORE_CPU_PIN=off`` leaves every library its own choice (the benchmarks
-compare the two; a run records which was in force). The environment variables only act if they are
-set before the library reads them, so ``verify`` checks what the libraries actually do: a run fails
-before any work if torch or numpy was loaded unpinned (e.g. a script imported numpy before
-``prompted_explore``).
+``PROMPTED_EXPLORE_CPU_PIN`` picks the level (docs/reproducibility.md has the measurements):
+
+- ``avx2`` (default): every library on its AVX2 + FMA path (x86-64-v3), which llama.cpp's build needs
+  anyway. torch's, numpy's and OpenBLAS's AVX2 code is the same code on Intel and AMD; MKL's AVX2
+  branch is reproducible across Intel CPUs, while on other vendors MKL ignores it (Intel's CNR
+  documentation): there GEMMs may still round otherwise. Costs ~1.2x per SAC update here.
+- ``strict``: the x86-64 baseline everywhere (torch DEFAULT, MKL's COMPATIBLE branch, which MKL keeps
+  on every vendor); measured 2.0x slower for the whole training loop here, so it is not the default.
+- ``off``: each library's own choice (benchmarks; a run records the level it ran under).
+
+The variables only act if they are set before the library reads them, so ``verify`` checks what the
+libraries actually do: a run fails before any work if torch or numpy runs another path (e.g. a script
+imported numpy before ``prompted_explore``, or the CPU lacks AVX2).
 
 Not pinned, and why: llama.cpp is compiled for one ISA by ``make install`` (``GGML_NATIVE=OFF``,
-AVX2 + FMA + F16C, no AVX-512, no AMX), so it has no runtime choice; it needs a CPU with AVX2.
-PyBullet has no runtime dispatch. glibc's libm picks its FMA variants by CPU (every AVX2 CPU has
-FMA, so the machines measured agree; a pre-AVX2 CPU would take the other variant).
+AVX2 + FMA + F16C, no AVX-512, no AMX), so it has no runtime choice. PyBullet has no runtime
+dispatch. glibc's libm picks its FMA variants by CPU; every AVX2 CPU has FMA.
 """
 
 from __future__ import annotations
@@ -29,67 +36,89 @@ import os
 import platform
 import sys
 
-PIN_SWITCH = "PROMPTED_EXPLORE_CPU_PIN"  # "off": no pin (benchmarks only)
-TORCH_CAPABILITY = "default"  # the family every x86-64 CPU runs; torch reports it as "DEFAULT"
-# numpy's dispatched SIMD targets above its x86-64-v2 baseline (numpy 2.4 names them by level; its
-# V3/V4 exp, log1p, tanh, arctan2 round differently from the baseline ones, measured here)
-NUMPY_DISABLED = "X86_V3 X86_V4 AVX512_ICL AVX512_SPR"
-PIN = {
-    "ATEN_CPU_CAPABILITY": TORCH_CAPABILITY,  # torch's kernel family
-    "MKL_CBWR": "COMPATIBLE",  # MKL's conditional numerical reproducibility: the SSE2 branch, any vendor
-    "ONEDNN_MAX_CPU_ISA": "SSE41",  # oneDNN's lowest ISA
-    "NPY_DISABLE_CPU_FEATURES": NUMPY_DISABLED,
-    # numpy's OpenBLAS picks a kernel set per CPU (SkylakeX, Haswell, Zen ...; a 3x3 product already
-    # rounds differently between them): the SSE4.2 one, numpy's own baseline
-    "OPENBLAS_CORETYPE": "Nehalem",
-    # intra-op threads: a run sets torch's from algo.torch_threads; what runs before (and numpy's
-    # BLAS) uses one, so that a reduction's split never depends on the core count
-    "OMP_NUM_THREADS": "1",
-    "MKL_NUM_THREADS": "1",
-    "OPENBLAS_NUM_THREADS": "1",
+PIN_SWITCH = "PROMPTED_EXPLORE_CPU_PIN"
+DEFAULT_LEVEL = "avx2"
+_THREADS = {  # a run sets torch's intra-op threads from algo.torch_threads; what runs before it, and
+    # numpy's BLAS, uses one, so that a reduction's split never depends on the core count
+    "OMP_NUM_THREADS": "1", "MKL_NUM_THREADS": "1", "OPENBLAS_NUM_THREADS": "1"}
+# numpy 2.4 names its dispatch targets by level (X86_V3 = AVX2 + FMA, X86_V4 = AVX-512); its V4 exp,
+# log1p, tanh and arctan2 round differently from the V3 ones, and those from the baseline (measured here)
+LEVELS = {
+    "avx2": {
+        "ATEN_CPU_CAPABILITY": "avx2",  # torch's kernel family
+        "MKL_CBWR": "AVX2",  # MKL's conditional numerical reproducibility branch
+        "ONEDNN_MAX_CPU_ISA": "AVX2",
+        "NPY_DISABLE_CPU_FEATURES": "X86_V4 AVX512_ICL AVX512_SPR",
+        "OPENBLAS_CORETYPE": "Haswell",  # numpy's OpenBLAS kernels (SkylakeX / Zen ... otherwise)
+        **_THREADS,
+    },
+    "strict": {
+        "ATEN_CPU_CAPABILITY": "default",
+        "MKL_CBWR": "COMPATIBLE",
+        "ONEDNN_MAX_CPU_ISA": "SSE41",
+        "NPY_DISABLE_CPU_FEATURES": "X86_V3 X86_V4 AVX512_ICL AVX512_SPR",
+        "OPENBLAS_CORETYPE": "Nehalem",
+        **_THREADS,
+    },
 }
+VARIABLES = tuple(LEVELS[DEFAULT_LEVEL])
 
 
 class CpuPinError(RuntimeError):
-    """A library was loaded before the pin reached it: its numbers would depend on this CPU."""
+    """A library runs another code path than the pin's: its numbers would depend on this CPU."""
+
+
+def level() -> str:
+    """The pin level in force: ``avx2``, ``strict`` or ``off`` (an unknown value fails loudly)."""
+    value = os.environ.get(PIN_SWITCH, DEFAULT_LEVEL).strip().lower() or DEFAULT_LEVEL
+    if value not in (*LEVELS, "off"):
+        raise CpuPinError(f"{PIN_SWITCH}={value!r}: use one of {', '.join((*LEVELS, 'off'))}")
+    return value
 
 
 def enabled() -> bool:
-    return os.environ.get(PIN_SWITCH, "on").strip().lower() not in ("off", "0", "false", "no")
+    return level() != "off"
+
+
+def pin() -> dict[str, str]:
+    """The variables of the level in force (empty when off)."""
+    return dict(LEVELS.get(level(), {}))
 
 
 def apply() -> None:
-    """Write the pin into this process's environment (inherited by every child). Never raises: a
-    library already loaded is ``verify``'s to report, where a run starts."""
-    if enabled():
-        os.environ.update(PIN)
+    """Write the pin into this process's environment (inherited by every child). Raises only for an
+    unknown level; a library already loaded is ``verify``'s to report, where a run starts."""
+    os.environ.update(pin())
 
 
 def _numpy_features_left() -> list[str]:
-    """numpy's dispatched SIMD targets still enabled (empty when numpy is not loaded, or pinned to its
-    baseline). numpy reads NPY_DISABLE_CPU_FEATURES once, when it is first imported."""
+    """numpy's SIMD targets still enabled that the pin disables (empty when numpy is not loaded or is
+    pinned). numpy reads NPY_DISABLE_CPU_FEATURES once, when it is first imported."""
     np_core = sys.modules.get("numpy._core._multiarray_umath")
-    if np_core is None:
+    off = set(pin().get("NPY_DISABLE_CPU_FEATURES", "").split())
+    if np_core is None or not off:
         return []
-    return sorted(f for f in np_core.__cpu_dispatch__ if np_core.__cpu_features__.get(f))
+    return sorted(f for f in np_core.__cpu_dispatch__ if np_core.__cpu_features__.get(f) and f in off)
 
 
 def verify() -> None:
     """Raise ``CpuPinError`` if the pin is on but torch or numpy run another code path."""
     if not enabled():
         return
+    want = pin()["ATEN_CPU_CAPABILITY"].upper()
     problems = []
     if "torch" in sys.modules:
         cap = sys.modules["torch"].backends.cpu.get_cpu_capability()
-        if cap != TORCH_CAPABILITY.upper():
-            problems.append(f"torch runs its {cap} kernels, not {TORCH_CAPABILITY.upper()}")
+        if cap != want:
+            problems.append(f"torch runs its {cap} kernels, not {want}" +
+                            (" (this CPU lacks AVX2: set PROMPTED_EXPLORE_CPU_PIN=strict)" if cap == "DEFAULT" else ""))
     left = _numpy_features_left()
     if left:
         problems.append(f"numpy runs its {' '.join(left)} variants")
     if problems:
-        raise CpuPinError("; ".join(problems) + ": the library was loaded before prompted_explore pinned the CPU's "
-                          f"code paths (cpu_pin). Import prompted_explore before numpy and torch, or set {PIN_SWITCH}=off "
-                          "to run unpinned (the run's numbers then depend on this CPU).")
+        raise CpuPinError("; ".join(problems) + f": prompted_explore's CPU pin ({PIN_SWITCH}={level()}) did not reach "
+                          "the library. Import prompted_explore before numpy and torch, or set "
+                          f"{PIN_SWITCH}=off to run unpinned (the run's numbers then depend on this CPU).")
 
 
 def cpu_model() -> str:
@@ -111,11 +140,11 @@ def in_force() -> dict[str, str]:
 
     np_simd = [f for f in np_core.__cpu_dispatch__ if np_core.__cpu_features__.get(f)]
     return {
-        "cpu_pin": "on" if enabled() else "off",
+        "cpu_pin": level(),
         "cpu_model": cpu_model(),
         "cpu_count": str(len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()),
         "torch_cpu_capability": torch.backends.cpu.get_cpu_capability(),
         "torch_threads": str(torch.get_num_threads()),
         "numpy_simd": " ".join(np_simd) or "baseline",
-        **{f"env.{k}": os.environ.get(k, "") for k in PIN},
+        **{f"env.{k}": os.environ.get(k, "") for k in VARIABLES},
     }
