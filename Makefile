@@ -31,7 +31,7 @@ $(STAMP): pyproject.toml $(LOCK)
 lock: $(STAMP) ## regenerate requirements.lock: the newest versions pyproject.toml's ranges admit (uv pip compile)
 	$(PY) -m pip install --quiet uv
 	{ sed -n '1,/^[^#]/{/^#/p}' $(LOCK); $(VENV)/bin/uv pip compile pyproject.toml --extra dev --python-version 3.11 \
-	  --python-platform x86_64-manylinux_2_28 --find-links $(TORCH_WHEELS) --no-header --no-annotate --quiet -o -; } > $(LOCK).new
+	  --python-platform x86_64-manylinux_2_28 --find-links $(TORCH_WHEELS) --no-header --no-annotate; } > $(LOCK).new
 	mv $(LOCK).new $(LOCK)
 
 install: $(STAMP) chromium ## create .venv and install the package with its dev extra (and Debian's chromium)

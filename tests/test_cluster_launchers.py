@@ -108,6 +108,13 @@ def test_ray_smoke_one_job_attaches_to_the_cluster_as_a_child(tmp_path):
         _ran_on_ray(cluster.temp, children)
     assert [c.data.tags["seed"] for c in children] == ["4"]
     assert "final/success_rate" in children[0].data.metrics
+    # the CPU pin reached a worker that never saw the launching process's environment (cpu_pin)
+    from prompted_explore import cpu_pin
+
+    tags = children[0].data.tags
+    assert tags["runtime.cpu_pin"] == cpu_pin.level()
+    if cpu_pin.enabled():
+        assert tags["runtime.torch_cpu_capability"] == cpu_pin.pin()["ATEN_CPU_CAPABILITY"].upper()
 
 
 @pytest.mark.slow

@@ -1,4 +1,5 @@
-"""Do the CPU's code paths change numbers here? Each library's result under each setting, as a hash:
+"""Do the CPU's code paths change numbers here, and what do they cost? Each library's result under each
+setting, as a hash, and the time of one MLP update on one thread (300 updates after the hashed ones):
 a 3-layer MLP after 50 Adam steps (torch: kernel family, MKL branch), numpy's exp/log1p/tanh/arctan2 over
 10^6 values (its SIMD variants) and a 3x3 and a 200x200 product (OpenBLAS's kernel set). Every setting
 runs in its own process: unpinned with the variables given, then under each pin level with the caller's
@@ -30,7 +31,14 @@ for _ in range(50):
     opt.zero_grad(); loss.backward(); opt.step()
 v = np.linspace(0, 10, 1_000_000)
 r = np.random.default_rng(0); a, b, big = r.standard_normal((3, 3)), r.standard_normal((3, 3)), r.standard_normal((200, 200))
-print(json.dumps({"torch_capability": torch.backends.cpu.get_cpu_capability(),
+import time
+torch.set_num_threads(1)
+t = time.perf_counter()
+for _ in range(300):
+    loss = (torch.tanh(net(x)) ** 2).mean()
+    opt.zero_grad(); loss.backward(); opt.step()
+update_ms = (time.perf_counter() - t) / 300 * 1000
+print(json.dumps({"torch_capability": torch.backends.cpu.get_cpu_capability(), "update_ms_1_thread": f"{update_ms:.2f}",
     "mlp": h(torch.cat([p.detach().flatten() for p in net.parameters()]).numpy()),
     "numpy_transcendental": h(np.stack([np.exp(v), np.log1p(v), np.tanh(v), np.arctan2(v, v + 1)])),
     "openblas_3x3": h(a @ b), "openblas_200": h(big @ big)}))
