@@ -126,3 +126,28 @@ def test_the_environment_names_versions_cpu_and_code_paths(tmp_path):
     meta = json.loads(write_meta(tmp_path / "res", "python x.py", TESTS, wall_time_s=1.0).read_text())
     assert meta["command"] == "python x.py" and meta["wall_time_s"] == 1.0 and len(meta["commit"]) == 40
     assert meta["environment"]["version.torch"].startswith("2.") and meta["date"].startswith("20")
+
+
+def test_a_resume_in_another_environment_is_logged_and_tagged(tmp_path, caplog):
+    import mlflow
+
+    from prompted_explore.run.context import _check_environment_on_resume
+
+    before = mlflow.get_tracking_uri()
+    mlflow.set_tracking_uri(f"sqlite:///{tmp_path}/mlflow.db")
+    try:
+        tags = _resume_tags(mlflow, _check_environment_on_resume, caplog)
+    finally:
+        mlflow.set_tracking_uri(before)
+    assert tags["runtime.cpu_pin"] == "avx2"  # the first segment's environment stays
+    assert tags["runtime_resumed.cpu_pin"] == "strict" and "runtime_resumed.version.torch" not in tags
+    assert "cpu_pin: avx2 -> strict" in caplog.text
+
+
+def _resume_tags(mlflow, check, caplog) -> dict:
+    with mlflow.start_run() as run:
+        mlflow.set_tags({"runtime.cpu_pin": "avx2", "runtime.version.torch": "2.13.0+cpu"})
+        with caplog.at_level("WARNING"):
+            check(run.info.run_id, {"runtime.cpu_pin": "strict", "runtime.version.torch": "2.13.0+cpu"})
+        check(run.info.run_id, {"runtime.cpu_pin": "avx2"})  # unchanged: nothing added
+    return mlflow.tracking.MlflowClient().get_run(run.info.run_id).data.tags
