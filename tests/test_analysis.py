@@ -4,6 +4,7 @@ import json
 import math
 from pathlib import Path
 
+import pandas as pd
 import pytest
 
 from prompted_explore.analysis.table import load_runs, mean_ci, paper_reference, table_one, write_table
@@ -141,6 +142,28 @@ def test_curves_and_steps_to_threshold_by_hand(fixture_store, tmp_path):
     assert Path(paths["png"]).read_bytes()[:4] == b"\x89PNG" and Path(paths["pdf"]).read_bytes()[:4] == b"%PDF"
 
 
+def test_sustained_steps_to_threshold_and_area_by_hand():
+    """A single lucky evaluation does not set the sustained crossing; the area is the mean success."""
+    from prompted_explore.analysis.curves import area_under_curve, sustained_steps_to_threshold
+    from prompted_explore.analysis.reproduce import curve_columns
+
+    rows = [("lucky", s, v) for s, v in [(0, 0.0), (1000, 0.8), (2000, 0.5), (3000, 0.7), (4000, 0.7), (5000, 0.8)]]
+    rows += [("never", s, v) for s, v in [(0, 0.0), (1000, 0.9), (2000, 0.4), (3000, 0.6)]]
+    rows += [("flat", s, 0.5) for s in (0, 1000)] + [("one", 0, 1.0)]
+    curves = pd.DataFrame([{"run_id": r, "method": "m", "seed": 0, "t_guide": 0, "step": s, "value": v}
+                           for r, s, v in rows])
+    sus = sustained_steps_to_threshold(curves, 0.7).set_index("run_id")["steps"]
+    assert sus["lucky"] == 3000  # (0.7 + 0.7 + 0.8) / 3 >= 0.7; the single 0.8 at 1,000 does not count
+    assert math.isnan(sus["never"]) and math.isnan(sus["one"])
+    auc = area_under_curve(curves).set_index("run_id")["auc"]
+    assert auc["flat"] == pytest.approx(0.5) and math.isnan(auc["one"])
+    assert auc["never"] == pytest.approx((0.45 + 0.65 + 0.5) * 1000 / 3000)
+    cols = curve_columns(curves).set_index("run_id")
+    assert cols.loc["lucky", "curve/sustained_steps_to/0.7"] == 3000
+    assert cols.loc["lucky", "curve/sustained_steps_to/0.5"] == 1000  # (0.8 + 0.5 + 0.7) / 3 >= 0.5
+    assert cols.loc["flat", "curve/auc"] == pytest.approx(0.5)
+
+
 def test_guidance_window_summary_by_hand(fixture_store, tmp_path):
     from prompted_explore.analysis.curves import plot_guidance_window, success_curves, window_markdown, window_summary
 
@@ -195,7 +218,10 @@ def test_reproduce_runs_only_what_is_missing(tmp_path, monkeypatch):
     assert reproduce.main(args) == 0
     assert launched == [[("sac_shaping", 0, ())]]
     assert "| SAC + reward shaping (no LLM) | quick | 1 |" in (out / "table1.md").read_text()
-    assert json.loads((out / "meta.json").read_text())["launched"] == []
+    meta = json.loads((out / "meta.json").read_text())
+    assert meta["launched"] == [] and meta["environment"]["version.torch"].startswith("2.")  # run_environment
+    runs_csv = pd.read_csv(out / "runs.csv")
+    assert runs_csv["curve/auc"].between(0, 1).all() and "curve/sustained_steps_to/0.7" in runs_csv
 
 
 def test_reproduce_plans_every_part():

@@ -59,6 +59,37 @@ def steps_to_threshold(curves: pd.DataFrame, threshold: float = 0.7) -> pd.DataF
     return pd.DataFrame(rows, columns=["run_id", "method", "t_guide", "steps"])
 
 
+SUSTAIN = 3  # evaluations a sustained crossing averages
+
+
+def sustained_steps_to_threshold(curves: pd.DataFrame, threshold: float = 0.7, window: int = SUSTAIN) -> pd.DataFrame:
+    """Per run: the first eval step from which that evaluation and the next ``window - 1`` average
+    ``>= threshold`` (NaN where none does). One evaluation of 30 episodes has a standard error of
+    sqrt(p (1 - p) / 30) ~ 0.084 at p = 0.7, so a single lucky one can cross 0.7 from a true 0.55; the
+    average of three (~0.048) rarely does. With the paper profile's dense early evaluations (every 250
+    steps to 5,000) three evaluations span 500 steps early and 2,000 later."""
+    rows = []
+    for run_id, g in curves.groupby("run_id"):
+        g = g.sort_values("step")
+        v, s = g["value"].to_numpy(dtype=float), g["step"].to_numpy()
+        hit = next((float(s[i]) for i in range(len(v) - window + 1) if v[i : i + window].mean() >= threshold),
+                   float("nan"))
+        rows.append({"run_id": run_id, "method": g["method"].iloc[0], "t_guide": g["t_guide"].iloc[0], "steps": hit})
+    return pd.DataFrame(rows, columns=["run_id", "method", "t_guide", "steps"])
+
+
+def area_under_curve(curves: pd.DataFrame) -> pd.DataFrame:
+    """Per run: the area under the evaluation curve (trapezoids over env steps) divided by the span it
+    covers, i.e. the mean success over training, in [0, 1]; NaN with fewer than two evaluations."""
+    rows = []
+    for run_id, g in curves.groupby("run_id"):
+        g = g.sort_values("step")
+        v, s = g["value"].to_numpy(dtype=float), g["step"].to_numpy(dtype=float)
+        auc = float(np.trapezoid(v, s) / (s[-1] - s[0])) if len(s) >= 2 and s[-1] > s[0] else float("nan")
+        rows.append({"run_id": run_id, "method": g["method"].iloc[0], "t_guide": g["t_guide"].iloc[0], "auc": auc})
+    return pd.DataFrame(rows, columns=["run_id", "method", "t_guide", "auc"])
+
+
 def _reach_label(per_run: pd.DataFrame) -> str:
     reached = per_run["steps"].dropna()
     if reached.empty:

@@ -29,9 +29,11 @@ import pandas as pd
 
 from prompted_explore.analysis.ablation import ABLATION, ablation_table, write_ablation
 from prompted_explore.analysis.curves import (
+    area_under_curve,
     plot_guidance_window,
     plot_time_to_success,
     success_curves,
+    sustained_steps_to_threshold,
     window_markdown,
     window_summary,
 )
@@ -176,8 +178,20 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
         col = f"metrics.time_to_success/{thr:g}"
         if col not in table:
             table[col] = float("nan")
+    table = table.merge(curve_columns(curves), on="run_id", how="left")
     table.to_csv(out / "runs.csv", index=False)
     return written
+
+
+def curve_columns(curves: pd.DataFrame) -> pd.DataFrame:
+    """Per run, from its evaluation curve: the sustained steps to each threshold (analysis.curves) and the
+    area under the curve, as ``curve/sustained_steps_to/<thr>`` and ``curve/auc``."""
+    cols = pd.DataFrame({"run_id": curves["run_id"].unique()})
+    for thr in THRESHOLDS:
+        s = sustained_steps_to_threshold(curves, thr)[["run_id", "steps"]]
+        cols = cols.merge(s.rename(columns={"steps": f"curve/sustained_steps_to/{thr:g}"}), on="run_id", how="left")
+    return cols.merge(area_under_curve(curves)[["run_id", "auc"]].rename(columns={"auc": "curve/auc"}), on="run_id",
+                      how="left")
 
 
 def main(argv=None) -> int:
