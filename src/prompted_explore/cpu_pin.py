@@ -16,9 +16,9 @@ is what would make two machines differ.
 - ``avx2`` (default): every library on its AVX2 + FMA path (x86-64-v3), which llama.cpp's build needs
   anyway. torch's, numpy's and OpenBLAS's AVX2 code is the same code on Intel and AMD; MKL's AVX2
   branch is reproducible across Intel CPUs, while on other vendors MKL ignores it (Intel's CNR
-  documentation): there GEMMs may still round otherwise. Costs ~1.2x per SAC update here.
+  documentation): there GEMMs may still round otherwise. The training loop runs 12 % slower here.
 - ``strict``: the x86-64 baseline everywhere (torch DEFAULT, MKL's COMPATIBLE branch, which MKL keeps
-  on every vendor); measured 2.0x slower for the whole training loop here, so it is not the default.
+  on every vendor); the training loop runs 2.0x slower here, so it is not the default.
 - ``off``: each library's own choice (benchmarks; a run records the level it ran under).
 
 The variables only act if they are set before the library reads them, so ``verify`` checks what the
