@@ -145,7 +145,8 @@ def test_a_resume_in_another_environment_is_logged_and_tagged(tmp_path, caplog):
 
 
 def _resume_tags(mlflow, check, caplog) -> dict:
-    with mlflow.start_run() as run:
+    exp = mlflow.tracking.MlflowClient().create_experiment("resume-environment")  # (not an earlier test's)
+    with mlflow.start_run(experiment_id=exp) as run:
         mlflow.set_tags({"runtime.cpu_pin": "avx2", "runtime.version.torch": "2.13.0+cpu"})
         with caplog.at_level("WARNING"):
             check(run.info.run_id, {"runtime.cpu_pin": "strict", "runtime.version.torch": "2.13.0+cpu"})
