@@ -47,16 +47,20 @@ POLICIES = {
 }
 
 
-def scene_prompts(per_level: int, template: str) -> list[str]:
+def scene_prompts(per_level: int, template: str) -> tuple[list[str], str]:
+    """The prompts, and the static prefix they share (the text before the last user message)."""
     tpl = PromptTemplate.load(template)
     env = PushGraspEnv()
-    prompts = []
+    prompts, statics = [], set()
     for li, level in enumerate(LEVELS):
         for i in range(per_level):
             _, info = env.reset(seed=1000 * li + i, options={"occlusion": level})
-            prompts.append(flatten(tpl.messages(info["abstraction"])))
+            messages = tpl.messages(info["abstraction"])
+            prompts.append(flatten(messages))
+            statics.add(flatten(messages[:-1]))
     env.close()
-    return prompts
+    assert len(statics) == 1, "the template's static part differs between scenes"
+    return prompts, statics.pop()
 
 
 def main() -> None:
@@ -70,7 +74,7 @@ def main() -> None:
 
     from llama_cpp import Llama
 
-    prompts = scene_prompts(args.per_level, args.template)
+    prompts, static = scene_prompts(args.per_level, args.template)
     kw = dict(n_ctx=2048, n_threads=args.threads, n_threads_batch=args.threads, n_batch=512, seed=0, verbose=False)
     llm = Llama(model_path=str(model_path()), **kw)
     gens = {name: LookupGenerator(llm, **pol) for name, pol in POLICIES.items()}
@@ -79,22 +83,21 @@ def main() -> None:
     gens["lookup_pruned"] = LookupGenerator(small, vocab=vocab)
     gens["lookup_pruned_keys"] = LookupGenerator(small, vocab=vocab, constraint=KeyConstraint())
     for gen in (gens["plain"], gens["lookup_pruned"]):
-        gen.generate(prompts[-1], 64)  # fill the static prefix of each context
-    tokenized = {name: [gen.vocab.tokenize(p.encode("utf-8"), add_bos=True, special=False) for p in prompts]
-                 for name, gen in gens.items()}
+        gen.generate(prompts[-1], 64, static=static)  # fill the static prefix of each context
+    fixed = {name: gen.vocab.tokenize(static.encode("utf-8"), add_bos=True, special=False) for name, gen in gens.items()}
     lat = {n: [] for n in gens}
     passes = {n: [] for n in gens}
     rows = {n: [] for n in gens}
     answers = {n: [] for n in gens}
     for rep in range(args.repeats):
-        for i, prompt in enumerate(prompts):
+        for prompt in prompts:
             for name, gen in gens.items():
-                # as in training, only what this prompt shares with the previous one is cached (the KV
-                # cache holds this prompt after the previous policy's call: claim only the shared part)
-                gen.cached = list(tokenized[name][i - 1])
+                # as in training, the KV cache holds the static prefix, evaluated alone (after any of the
+                # generators that share this context: each leaves exactly that prefix)
+                gen.cached = list(fixed[name])
                 gen.passes = gen.rows = 0
                 t0 = time.perf_counter()
-                text, _, _ = gen.generate(prompt, 64)
+                text, _, _ = gen.generate(prompt, 64, static=static)
                 lat[name].append(time.perf_counter() - t0)
                 passes[name].append(gen.passes)
                 rows[name].append(gen.rows)
