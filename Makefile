@@ -28,11 +28,15 @@ $(STAMP): pyproject.toml $(LOCK)
 	$(PY) -m pip install --quiet --no-deps -e .
 	touch $(STAMP)
 
-lock: $(STAMP) ## regenerate requirements.lock: the newest versions pyproject.toml's ranges admit (uv pip compile)
+# uv prefers the versions already in its output file: a new dependency adds its own pins and moves no other
+# (UPGRADE=--upgrade takes the newest versions the ranges admit).
+lock: $(STAMP) ## regenerate requirements.lock from pyproject.toml's ranges (uv pip compile), keeping existing pins
 	$(PY) -m pip install --quiet uv
-	{ sed -n '1,/^[^#]/{/^#/p}' $(LOCK); $(VENV)/bin/uv pip compile pyproject.toml --extra dev --python-version 3.11 \
-	  --python-platform x86_64-manylinux_2_28 --find-links $(TORCH_WHEELS) --no-header --no-annotate; } > $(LOCK).new
-	mv $(LOCK).new $(LOCK)
+	grep -v '^#' $(LOCK) > $(LOCK).pins
+	$(VENV)/bin/uv pip compile pyproject.toml --extra dev --python-version 3.11 $(UPGRADE) -o $(LOCK).pins \
+	  --python-platform x86_64-manylinux_2_28 --find-links $(TORCH_WHEELS) --no-header --no-annotate --quiet
+	{ sed -n '1,/^[^#]/{/^#/p}' $(LOCK); cat $(LOCK).pins; } > $(LOCK).new
+	rm $(LOCK).pins; mv $(LOCK).new $(LOCK)
 
 install: $(STAMP) chromium ## create .venv and install the package with its dev extra (and Debian's chromium)
 
@@ -119,8 +123,9 @@ eval-scenes: $(STAMP) ## run the heuristic and random policies over the shipped 
 	$(PY) -m prompted_explore.evaluation.scenes --scenes experiments/scenes --policy heuristic
 	$(PY) -m prompted_explore.evaluation.scenes --scenes experiments/scenes --policy random
 
-scenes: $(STAMP) ## regenerate experiments/scenes from its seed
+scenes: $(STAMP) ## regenerate experiments/scenes (tuned set) and experiments/scenes_heldout (the confirmation's) from their seeds
 	$(PY) experiments/make_scenes.py
+	$(PY) experiments/make_scenes.py --seed 77031 --out experiments/scenes_heldout
 
 clean: ## remove the venv and outputs
 	rm -rf $(VENV) outputs .pytest_cache .ruff_cache

@@ -1,0 +1,86 @@
+"""analysis.stats: rliable's IQM and probability of improvement, paired differences, censored steps."""
+
+import numpy as np
+import pandas as pd
+import pytest
+from scipy import stats as sps
+
+from prompted_explore.analysis import stats
+
+
+def _runs(rows):
+    return pd.DataFrame(rows, columns=["tags.method", "tags.seed", "metrics.final/success_rate",
+                                       "curve/sustained_steps_to/0.7", "curve/auc"])
+
+
+def test_evaluation_standard_error_at_the_threshold():
+    assert stats.evaluation_standard_error(0.7, 30) == pytest.approx(0.0837, abs=1e-4)
+    assert stats.evaluation_standard_error(0.7, 200) == pytest.approx(0.0324, abs=1e-4)
+
+
+def test_iqm_drops_the_outer_quartiles_and_its_interval_is_reproducible():
+    x = np.array([1.0, 2.0, 3.0, 4.0, 100.0])
+    point, lo, hi = stats.iqm_interval(x, reps=2000)
+    assert point == pytest.approx(3.0)  # scipy trim_mean(0.25): one run cut at each end
+    assert 1.0 <= lo <= point <= hi <= 100.0
+    np.random.seed(123)  # noqa: NPY002  (the global stream must be left alone)
+    before = np.random.get_state()[1].copy()  # noqa: NPY002
+    assert stats.iqm_interval(x, reps=2000) == (point, lo, hi)  # seeded: a function of the data alone
+    assert (np.random.get_state()[1] == before).all()  # noqa: NPY002  and the caller's global stream is left where it was
+
+
+def test_probability_of_improvement_is_mann_whitney_with_ties_half():
+    x, y = np.array([0.6, 0.7, 0.8, 0.9]), np.array([0.5, 0.7, 0.65, 0.95])
+    u = sps.mannwhitneyu(x, y, alternative="two-sided").statistic
+    point, lo, hi = stats.probability_of_improvement(x, y, reps=2000)
+    assert point == pytest.approx(u / (len(x) * len(y)))
+    assert 0.0 <= lo <= point <= hi <= 1.0
+    assert stats.probability_of_improvement(x, x, reps=200)[0] == pytest.approx(0.5)
+    assert stats.probability_of_improvement(x + 1, x, reps=200)[0] == pytest.approx(1.0)
+
+
+def test_compare_pairs_by_seed_and_censors_steps_never_reached():
+    runs = _runs([
+        ("a", 0, 0.80, 4000, 0.70), ("a", 1, 0.90, np.nan, 0.72), ("a", 2, 0.85, 6000, 0.71),
+        ("b", 2, 0.70, 9000, 0.60), ("b", 1, 0.75, 12000, 0.62), ("b", 0, 0.60, 8000, 0.61),
+        ("b", 3, 0.99, 1000, 0.90),  # no partner: left out of the paired comparison
+    ])
+    c = stats.compare(runs, "a", "b", "final success", censor_at=30000, reps=500)
+    assert c.seeds == (0, 1, 2)
+    assert c.diff == pytest.approx(np.mean([0.20, 0.15, 0.15]))
+    half = sps.t.ppf(0.975, 2) * np.std([0.20, 0.15, 0.15], ddof=1) / np.sqrt(3)
+    assert c.diff_ci == pytest.approx(half)
+    assert c.p_value == pytest.approx(sps.ttest_rel([0.80, 0.90, 0.85], [0.60, 0.75, 0.70]).pvalue)
+    assert c.a_wins == 3 and c.poi[0] == pytest.approx(1.0)
+    s = stats.compare(runs, "a", "b", "sustained steps to 0.7", censor_at=30000, reps=500)
+    # lower is better: a's seed 1 never sustained 0.7 -> 30,000 steps, worse than b's 12,000
+    assert s.mean_a == pytest.approx((4000 + 30000 + 6000) / 3)
+    assert s.diff == pytest.approx(np.mean([4000 - 8000, 30000 - 12000, 6000 - 9000]))  # A − B in steps: > 0 here
+    assert s.a_wins == 2
+    assert s.poi[0] == pytest.approx(6 / 9)  # a sooner than b in 6 of the 9 cross pairs
+
+
+def test_compare_refuses_duplicate_seeds_and_too_few_pairs():
+    dup = _runs([("a", 0, 0.8, 1, 0.5), ("a", 0, 0.7, 1, 0.5), ("b", 0, 0.6, 1, 0.5), ("b", 1, 0.6, 1, 0.5)])
+    with pytest.raises(ValueError, match="appear twice"):
+        stats.compare(dup, "a", "b", "final success", censor_at=30000)
+    lone = _runs([("a", 0, 0.8, 1, 0.5), ("b", 0, 0.6, 1, 0.5), ("b", 1, 0.6, 1, 0.5)])
+    with pytest.raises(ValueError, match="1 common seeds"):
+        stats.compare(lone, "a", "b", "final success", censor_at=30000)
+
+
+def test_cli_writes_the_table(tmp_path):
+    rows = [(m, s, v + 0.01 * s, 5000 + 1000 * s, 0.6) for m, v in (("a", 0.8), ("b", 0.7)) for s in range(3)]
+    _runs(rows).to_csv(tmp_path / "runs.csv", index=False)
+    assert stats.main(["--runs-csv", str(tmp_path / "runs.csv"), "--pairs", "a:b", "--reps", "300",
+                       "--out", str(tmp_path)]) == 0
+    df = pd.read_csv(tmp_path / "comparisons.csv")
+    assert list(df["metric"]) == list(stats.METRICS)
+    assert df.loc[0, "diff_a_minus_b"] == pytest.approx(0.1)
+    md = (tmp_path / "comparisons.md").read_text()
+    assert "| a | b | final success | 3 | 81.0 | 71.0 | 10.0 ± 0.0 | 0.000 |" in md  # a constant gap: p = 0
+
+
+def test_holm_adjusts_a_family_of_p_values():
+    assert stats.holm([0.01, 0.04, 0.03]) == pytest.approx([0.03, 0.06, 0.06])
+    assert stats.holm([0.5, 0.9]) == pytest.approx([1.0, 1.0])  # 2 x 0.5, capped at 1; monotone
