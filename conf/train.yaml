@@ -9,6 +9,7 @@ defaults:
   - algo: sac
   - budget: quick
   - logger: mlflow
+  - eval_set: tuned   # tuned | heldout (the confirmation's, conf/eval_set/)
   - paths: default
   - _self_
   - optional experiment: null

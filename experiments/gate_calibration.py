@@ -59,7 +59,8 @@ def evaluate_low_level(path: Path, seed: int) -> dict:
     cfg = paper_config(seed)
     env = build_env(cfg, training=False)
     scenes = load_scene_dir(Path(cfg.paths.eval_scenes)) if cfg.budget.eval_scene_files else []
-    summary, rows = evaluate_policy(sb3_policy(path), env, cfg.budget.final_eval_episodes, seed, scenes)
+    summary, rows = evaluate_policy(sb3_policy(path), env, cfg.budget.final_eval_episodes, seed,
+                                    cfg.eval_set.seed_offset, scenes)
     env.close()
     df = pd.DataFrame(rows)
     return {"success": summary["all"]["success_rate"], "grasp_rate": grasp_rate(df),

@@ -1,6 +1,7 @@
-"""Regenerate the fixed evaluation scene set (12 scenes per occlusion level) from a seed.
+"""Regenerate a fixed evaluation scene set (12 scenes per occlusion level) from a seed.
 
-    python experiments/make_scenes.py --out experiments/scenes --per-level 12 --seed 2026
+    python experiments/make_scenes.py --out experiments/scenes --per-level 12 --seed 2026   # tuned set
+    python experiments/make_scenes.py --out experiments/scenes_heldout --seed 77031         # held-out (confirm.md)
 """
 
 from __future__ import annotations

@@ -40,7 +40,7 @@ def evaluate(policy_name: str, seed: int) -> dict:
     env = build_env(cfg, training=False)
     scenes = load_scene_dir(Path(cfg.paths.eval_scenes)) if cfg.budget.eval_scene_files else []
     policy = make_policy(policy_name, seed=seed, encode=env.encode_primitive)
-    summary, rows = evaluate_policy(policy, env, cfg.budget.final_eval_episodes, seed, scenes)
+    summary, rows = evaluate_policy(policy, env, cfg.budget.final_eval_episodes, seed, cfg.eval_set.seed_offset, scenes)
     env.close()
     return {"policy": policy_name, "seed": seed, "episodes": len(rows), **metrics_from_summary(summary, "final")}
 

@@ -13,6 +13,7 @@ from prompted_explore.run_identity import (
     check_resume,
     composed_method,
     config_hash,
+    identity,
     identity_diff,
     resume_wanted,
     write_identity,
@@ -142,3 +143,32 @@ def test_a_broken_identity_file_gives_a_clear_error_and_auto_sets_it_aside(tmp_p
     (tmp_path / "checkpoint").mkdir()
     assert resume_wanted(cfg, tmp_path, has_checkpoint=True) is False
     assert (tmp_path / "stale-unreadable" / "checkpoint").is_dir() and not (tmp_path / "checkpoint").exists()
+
+
+def test_committed_runs_keep_their_config_hash():
+    """Every run in the committed Table I stores is found again by the config that made it (so a config change
+    that moves a hash makes make reproduce-table rerun everything: it must come with a migration)."""
+    import pandas as pd
+
+    results = Path(__file__).resolve().parents[1] / "experiments" / "results"
+    runs = pd.concat([pd.read_csv(results / d / "runs.csv") for d in ("paper", "paper_pinned")])
+    runs = runs[runs["params.guidance.t_guide"].isin([0, 5000])]
+    assert len(runs) >= 15
+    for _, r in runs.iterrows():
+        cfg = _compose([f"experiment={r['tags.method']}", f"seed={int(r['tags.seed'])}", "budget=paper"])
+        assert config_hash(cfg) == r["tags.config_hash"], (r["run_id"], cfg.method)
+
+
+def test_the_held_out_evaluation_set_is_its_own_run_and_shares_no_scene_with_the_tuned_set():
+    tuned, held = _compose(["experiment=sac_shaping"]), _compose(["experiment=sac_shaping", "eval_set=heldout"])
+    assert config_hash(held) != config_hash(tuned)
+    assert "eval_set" not in identity(tuned) and identity(held)["eval_set"]["name"] == "heldout"
+    # seeded episodes: seed_offset + 10,000 x seed + i for seeds 0-9 and 200 episodes, plus one per scene file
+    def seeds(s):
+        return {s.seed_offset + 10_000 * seed + i for seed in range(10) for i in range(200)} | {
+            s.seed_offset + j for j in range(36)}
+    assert not seeds(tuned.eval_set) & seeds(held.eval_set)
+    root = Path(__file__).resolve().parents[1]
+    tuned_files = {p.read_text().split("\n", 2)[2] for p in (root / tuned.eval_set.scenes).rglob("*.yaml")}
+    held_files = {p.read_text().split("\n", 2)[2] for p in (root / held.eval_set.scenes).rglob("*.yaml")}
+    assert len(tuned_files) == len(held_files) == 36 and not tuned_files & held_files

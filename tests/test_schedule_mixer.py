@@ -120,3 +120,20 @@ def test_reason_kinds(reason, kind):
     from prompted_explore.guidance.proposers import reason_kind
 
     assert reason_kind(reason) == kind
+
+
+def test_mixer_times_the_proposer_and_checkpoints_the_total(monkeypatch):
+    from prompted_explore.guidance import mixer as mixer_mod
+
+    clock = iter(np.arange(0.0, 100.0, 0.25))  # each perf_counter call advances 0.25 s: one call costs 0.25 s
+    monkeypatch.setattr(mixer_mod.time, "perf_counter", lambda: float(next(clock)))
+    m = EpsilonGreedyMixer(CountingProposer(), EpsilonSchedule(t_guide=100, eps0=1.0, kind="constant"), seed=0)
+    for t in range(8):
+        m.act(t, {}, np.zeros(9))
+    assert m.counts["asked"] == 8 and m.proposal_seconds == pytest.approx(8 * 0.25)
+    restored = EpsilonGreedyMixer(CountingProposer(), EpsilonSchedule(t_guide=100), seed=1)
+    restored.load_state(m.state())
+    assert restored.proposal_seconds == pytest.approx(2.0)
+    legacy = {k: v for k, v in m.state().items() if k != "proposal_seconds"}  # a checkpoint from before the timer
+    restored.load_state(legacy)
+    assert restored.proposal_seconds == 0.0

@@ -97,6 +97,10 @@ def test_smoke_run_writes_the_named_metrics(tmp_path, experiment):
         assert reasons == dict(Counter(reason_kind(r["reason"]) for r in records)) and "proposal_reasons.json" in arts
         assert data.metrics["final/proposals_valid_rate"] == pytest.approx(reasons.get("ok", 0) / len(records))
         assert all(data.metrics[f"final/proposals/{k}"] == v for k, v in reasons.items())
+        # the guide's wall time: at least what the proposal records say the answers took (the embedded LLM's
+        # latency is measured inside the call that the mixer times); never under final/ (not a result)
+        assert data.metrics["perf/proposal_s"] >= sum(r["latency_s"] for r in records) - 1e-6
+        assert "perf/proposal_s_per_call" in data.metrics
     else:
         assert res["action_sources"].get("llm", 0) == 0
 
@@ -159,11 +163,11 @@ def test_the_evaluation_schedule_is_denser_early():
     """budget.eval_early_every/until: evaluations every 250 steps to 5,000, then every 1,000 (paper)."""
     from prompted_explore.agents.callbacks import Monitoring
 
-    m = Monitoring(1000, 30, (0.7,), 0, 30000, eval_early_every=250, eval_early_until=5000)
+    m = Monitoring(1000, 30, (0.7,), 0, 1_000_003, 30000, eval_early_every=250, eval_early_until=5000)
     steps = [n for n in range(0, 30001) if m.evaluates_at(n)]
     assert steps[:5] == [250, 500, 750, 1000, 1250] and 4750 in steps and 5250 not in steps
     assert len(steps) == 20 + 25 and steps[-1] == 30000
-    assert [n for n in range(0, 3001) if Monitoring(1000, 30, (), 0, 3000).evaluates_at(n)] == [1000, 2000, 3000]
+    assert [n for n in range(0, 3001) if Monitoring(1000, 30, (), 0, 1_000_003, 3000).evaluates_at(n)] == [1000, 2000, 3000]
     paper = _compose(["budget=paper"]).budget
     assert (paper.eval_early_every, paper.eval_early_until) == (250, 5000)
 

@@ -9,5 +9,5 @@ proposal_cache: ${paths.root}/outputs/proposal_cache.sqlite
 # run has finished starts from its snapshot instead of retraining it (agents/low_level_snapshot.py).
 # null: every gate run trains its own SAC phase.
 low_level_snapshots: ${paths.root}/outputs/low_level_snapshots
-# The shipped scene files the final evaluation adds at budgets with eval_scene_files (experiments/make_scenes.py).
-eval_scenes: ${paths.root}/experiments/scenes
+# The scene files the final evaluation adds at budgets with eval_scene_files: the evaluation set's (conf/eval_set/).
+eval_scenes: ${paths.root}/${eval_set.scenes}

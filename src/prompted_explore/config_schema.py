@@ -87,6 +87,13 @@ class BudgetConf:
 
 
 @dataclass
+class EvalSetConf:
+    name: str = MISSING  # tuned | heldout
+    seed_offset: int = MISSING  # first seed of the seeded evaluation episodes (evaluation.evaluator)
+    scenes: str = MISSING  # folder of scene files, relative to paths.root
+
+
+@dataclass
 class LoggerConf:
     tracking_uri: str = MISSING
     experiment: str = MISSING
@@ -128,6 +135,7 @@ class TrainConf:
     gate: GateConf = field(default_factory=GateConf)
     algo: AlgoConf = field(default_factory=AlgoConf)
     budget: BudgetConf = field(default_factory=BudgetConf)
+    eval_set: EvalSetConf = field(default_factory=EvalSetConf)
     logger: LoggerConf = field(default_factory=LoggerConf)
     paths: PathsConf = field(default_factory=PathsConf)
     experiment: Optional[Any] = None

@@ -35,7 +35,7 @@ PROPOSER_PREFIX = {"llm": "llm_", "heuristic": "heuristic_", "random": "random_"
 def identity(cfg: DictConfig) -> dict:
     """The resolved config without the volatile keys (paths, logging, resume, Hydra, run name) and
     without what the run never uses: the proposer of an unguided run, the gate's terms of a run
-    without the gate."""
+    without the gate — and without the default evaluation set (``eval_set=tuned``)."""
     # drop the volatile keys before resolving: the same identity comes out inside a Hydra run and from a
     # plain compose (reproduce-table), where ${hydra:...} paths do not resolve
     kept = OmegaConf.create({k: cfg[k] for k in cfg if k not in VOLATILE})
@@ -44,6 +44,8 @@ def identity(cfg: DictConfig) -> dict:
     guidance = data.get("guidance") or {}
     if guidance.get("name") == "off" or int(guidance.get("t_guide") or 0) <= 0:
         data.pop("proposer", None)  # never called: a proposer setting does not make another unguided run
+    if (data.get("eval_set") or {}).get("name") == "tuned":
+        data.pop("eval_set")  # the set every run before conf/eval_set/ used: their hashes stay as they were
     gate = data.get("gate") or {}
     if gate.get("enabled") is False:  # never used: a gate term does not make another run without the gate
         data["gate"] = {"name": gate.get("name"), "enabled": False}

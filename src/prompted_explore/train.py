@@ -19,6 +19,7 @@ from hydra.core.hydra_config import HydraConfig
 from hydra.types import RunMode
 from omegaconf import DictConfig
 
+from prompted_explore.config_domains import check_domains
 from prompted_explore.config_schema import register
 from prompted_explore.guidance.proposer_conf import proposer_conf
 from prompted_explore.run.context import open_run
@@ -31,6 +32,7 @@ register()
 
 def check_consistency(cfg: DictConfig) -> None:
     """Cross-group rules a schema cannot express; fail before any work is done."""
+    check_domains(cfg)  # numeric settings in their domains (guidance.t_guide=-5 is refused, not run unguided)
     check_method(cfg)
     proposer_conf(cfg.proposer)  # unknown or mistyped proposer keys fail here, naming the key
     if cfg.budget.eval_scene_files and not (cfg.paths.eval_scenes and Path(cfg.paths.eval_scenes).is_dir()):

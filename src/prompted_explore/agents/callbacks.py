@@ -27,6 +27,7 @@ class Monitoring:
     eval_episodes: int
     thresholds: tuple[float, ...]
     seed: int
+    eval_seed_offset: int  # the evaluation set's first seed (conf/eval_set/)
     total_steps: int
     log_every: int = 100
     progress: bool = True
@@ -54,6 +55,7 @@ class TrainingCallback(BaseCallback):
         self.thresholds = sorted(float(t) for t in m.thresholds)
         self.reached: dict[float, int] = reached if reached is not None else {}
         self.seed = m.seed
+        self.eval_seed_offset = m.eval_seed_offset
         self.total_steps = m.total_steps
         self.log_every = m.log_every
         self.progress = m.progress
@@ -82,7 +84,7 @@ class TrainingCallback(BaseCallback):
         return self.step_offset + self.num_timesteps
 
     def evaluate(self, episodes: int) -> dict:
-        summary, _ = evaluate_policy(self._policy(), self.eval_env, episodes, self.seed)
+        summary, _ = evaluate_policy(self._policy(), self.eval_env, episodes, self.seed, self.eval_seed_offset)
         metrics = metrics_from_summary(summary)
         for thr in self.thresholds:
             if thr not in self.reached and metrics["eval/success_rate"] >= thr:
@@ -112,6 +114,9 @@ class TrainingCallback(BaseCallback):
                 metrics["train/llm_fallbacks"] = float(mixer.counts.get("fallback", 0))
                 if (rate := mixer.valid_rate()) is not None:
                     metrics["train/proposals_valid_rate"] = float(rate)
+                if asked := mixer.counts.get("asked", 0):  # the guide's wall-clock cost so far (not a result)
+                    metrics["perf/proposal_s"] = float(mixer.proposal_seconds)
+                    metrics["perf/proposal_s_per_call"] = float(mixer.proposal_seconds) / asked
             if self.recent:
                 metrics["train/success_rate"] = float(np.mean(self.recent))
             BUFFER.log(metrics, n)

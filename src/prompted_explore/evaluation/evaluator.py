@@ -9,16 +9,17 @@ from prompted_explore.envs.scene import LEVELS, Scene
 from prompted_explore.evaluation.policies import Policy
 from prompted_explore.evaluation.scenes import run_episode, summarize
 
-EVAL_SEED_OFFSET = 1_000_003  # held-out: training resets never use seeds this large
 
-
-def evaluate_policy(policy: Policy, env: PushGraspEnv, episodes: int, seed: int, scenes: list[Scene] = ()) -> tuple[dict, list[dict]]:
+def evaluate_policy(policy: Policy, env: PushGraspEnv, episodes: int, seed: int, seed_offset: int,
+                    scenes: list[Scene] = ()) -> tuple[dict, list[dict]]:
+    """``episodes`` seeded episodes (seed ``seed_offset + 10,000 x seed + i``, levels in turn), then each scene
+    file once. ``seed_offset`` is the evaluation set's (conf/eval_set/): training resets never reach it."""
     rows = []
     for i in range(episodes):
         level = LEVELS[i % len(LEVELS)]
-        rows.append(run_episode(env, policy, EVAL_SEED_OFFSET + seed * 10_000 + i, occlusion=level))
+        rows.append(run_episode(env, policy, seed_offset + seed * 10_000 + i, occlusion=level))
     for j, scene in enumerate(scenes):
-        row = run_episode(env, policy, EVAL_SEED_OFFSET + j, scene=scene)
+        row = run_episode(env, policy, seed_offset + j, scene=scene)
         row["scene_file"] = True
         rows.append(row)
     return summarize(rows), rows

@@ -10,6 +10,7 @@ buffer was offered, per run, checkpointed with the coin.
 
 from __future__ import annotations
 
+import time
 from collections import Counter
 from collections.abc import Callable
 from dataclasses import dataclass, field
@@ -46,6 +47,7 @@ class EpsilonGreedyMixer:
     seed: int = 0
     counts: Counter = field(default_factory=Counter)
     reasons: Counter = field(default_factory=Counter)
+    proposal_seconds: float = 0.0  # wall time spent in the proposer (perf/proposal_s): what the guide costs a run
 
     def __post_init__(self) -> None:
         self.rng = np.random.default_rng(self.seed)
@@ -58,7 +60,9 @@ class EpsilonGreedyMixer:
             self.counts["policy"] += 1
             return MixDecision(np.asarray(policy_action, dtype=np.float32), "policy", eps, False)
         self.counts["asked"] += 1
+        t0 = time.perf_counter()
         proposal = self.proposer.propose(abstraction)
+        self.proposal_seconds += time.perf_counter() - t0
         self.reasons[reason_kind(getattr(proposal, "reason", None))] += 1
         prim = getattr(proposal, "primitive", None)
         if prim is None or not getattr(proposal, "valid", False):
@@ -73,7 +77,8 @@ class EpsilonGreedyMixer:
 
     def state(self) -> dict:
         """RNG and counters, for checkpoints."""
-        return {"rng": self.rng.bit_generator.state, "counts": dict(self.counts), "reasons": dict(self.reasons)}
+        return {"rng": self.rng.bit_generator.state, "counts": dict(self.counts), "reasons": dict(self.reasons),
+                "proposal_seconds": self.proposal_seconds}
 
     def valid_rate(self) -> float | None:
         """Share of the answers so far that were valid (None before the first)."""
@@ -84,3 +89,4 @@ class EpsilonGreedyMixer:
         self.rng.bit_generator.state = state["rng"]
         self.counts = Counter(state["counts"])
         self.reasons = Counter(state.get("reasons", {}))  # absent in checkpoints written before it was counted
+        self.proposal_seconds = float(state.get("proposal_seconds", 0.0))  # likewise

@@ -73,8 +73,8 @@ class RunContext:
     def monitoring(self) -> Monitoring:
         """What the training callbacks evaluate and log, from ``budget`` and ``logger``."""
         b, lg = self.cfg.budget, self.cfg.logger
-        return Monitoring(b.eval_every, b.eval_episodes, tuple(b.thresholds), self.cfg.seed, self.total_steps,
-                          lg.log_every, lg.progress_bar, b.eval_early_every, b.eval_early_until)
+        return Monitoring(b.eval_every, b.eval_episodes, tuple(b.thresholds), self.cfg.seed,
+                          self.cfg.eval_set.seed_offset, self.total_steps, lg.log_every, lg.progress_bar, b.eval_early_every, b.eval_early_until)
 
     def snapshot_dir(self) -> Path | None:
         """Where the SAC phase shared by the gate method and llm_sac_shaping of this seed is kept."""

@@ -20,13 +20,15 @@ from prompted_explore.tracking.mlflow_store import import_mlflow
 
 
 def final_metrics(ctx: RunContext, result: PhaseResult, summary: dict, episodes: int) -> dict:
-    """final/* only: eval/* and train/* at the last step come from the periodic callbacks."""
+    """final/* (and the guide's wall time, perf/proposal_s): eval/* and train/* at the last step come from the
+    periodic callbacks."""
     final = {f"final/{k.split('/', 1)[1]}": v for k, v in metrics_from_summary(summary).items()}
     final["final/llm_actions"] = float(result.sources.get("llm", 0))
     mixer = ctx.mixer
     if mixer is not None and mixer.reasons:  # every answer of the run by reason (proposers.reason_kind)
         final.update({f"final/proposals/{k}": float(v) for k, v in sorted(mixer.reasons.items())})
         final["final/proposals_valid_rate"] = float(mixer.valid_rate())
+        final["perf/proposal_s"] = float(mixer.proposal_seconds)  # wall clock: perf/, never compared as a result
     final["final/episodes"] = float(episodes)
     return final
 
@@ -66,7 +68,8 @@ def finish(ctx: RunContext, result: PhaseResult) -> dict:
     """Evaluate the final policy, write final/* once (even if a kill came after it), log the artifacts."""
     cfg = ctx.cfg
     scenes = load_scene_dir(Path(cfg.paths.eval_scenes)) if cfg.budget.eval_scene_files else []
-    summary, rows = evaluate_policy(result.policy, ctx.eval_env, cfg.budget.final_eval_episodes, cfg.seed, scenes)
+    summary, rows = evaluate_policy(result.policy, ctx.eval_env, cfg.budget.final_eval_episodes, cfg.seed,
+                                    cfg.eval_set.seed_offset, scenes)
     final = final_metrics(ctx, result, summary, len(rows))
     BUFFER.write_missing([(k, v, ctx.total_steps) for k, v in final.items()])
     log_artifacts(ctx, result, rows)
