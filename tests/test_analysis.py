@@ -327,3 +327,53 @@ def test_table_from_runs_csv_files_equals_the_table_from_their_store(store, tmp_
     runs[["run_id"]].to_csv(tmp_path / "bad.csv", index=False)
     with pytest.raises(SystemExit, match="lacks tags.method"):
         runs_from_csv([tmp_path / "bad.csv"])
+
+
+def test_fig3_draws_the_gate_from_its_fork_and_the_heuristic_policy_as_a_line(monkeypatch, tmp_path):
+    from prompted_explore.analysis import curves as curves_mod
+
+    rows = [{"run_id": f"{m}{s}", "method": m, "seed": s, "t_guide": 5000, "step": step, "value": v}
+            for m in ("llm_sac_shaping", "llm_sac_ppo_gate") for s in (0, 1)
+            for step, v in ((1000, 0.5), (20000, 0.8), (21000, 0.8), (30000, 0.85))]
+    drawn = {}
+
+    def keep(fig, out, stem):
+        ax = fig.axes[0]
+        drawn.update({ln.get_label(): (min(ln.get_xdata()), list(ln.get_ydata())) for ln in ax.get_lines()})
+        return {}
+
+    monkeypatch.setattr(curves_mod, "_save", keep)
+    curves_mod.plot_time_to_success(pd.DataFrame(rows), tmp_path, starts={"llm_sac_ppo_gate": 21000},
+                                    references={"heuristic policy (no learning)": 0.877})
+    gate = next(k for k in drawn if k.startswith("LLM+SAC + PPO gate"))
+    assert "from its fork at 21,000" in gate and drawn[gate][0] == 21000
+    assert drawn[next(k for k in drawn if k.startswith("LLM+SAC + reward"))][0] == 1000
+    assert drawn["heuristic policy (no learning): 0.877"][1] == [0.877, 0.877]
+
+
+def test_reference_rows_join_table_one(tmp_path):
+    from prompted_explore.analysis import reproduce
+    from prompted_explore.analysis.table import REFERENCE_POLICIES, TABLE_I, reference_runs
+
+    pd.DataFrame({"policy": ["heuristic"] * 3 + ["random"], "seed": [0, 1, 7, 0], "episodes": 236,
+                  "final/success_rate": [0.8, 0.9, 0.1, 0.2], "final/avg_steps": [1.5, 1.7, 1.0, 5.0]}
+                 ).to_csv(tmp_path / "ref.csv", index=False)
+    refs = reference_runs(tmp_path / "ref.csv", "paper", [0, 1])
+    assert sorted(refs["tags.method"]) == ["heuristic_policy", "heuristic_policy", "random_policy"]  # seed 7 left out
+    t = table_one(refs, {**TABLE_I, **REFERENCE_POLICIES}).set_index("key")
+    assert t.loc["heuristic_policy", "seeds"] == 2 and t.loc["heuristic_policy", "success_pct"] == pytest.approx(85.0)
+    assert t.loc["llm_sac_shaping", "seeds"] == 0
+    paper = {"budget": "paper", "seeds": [0, 1]}
+    assert reproduce.references_for("auto", paper, ["eval_set=heldout"]) is None  # measured on the tuned set only
+    assert reproduce.references_for("auto", {"budget": "quick", "seeds": [0]}, []) is None
+    assert reproduce.references_for("none", paper, []) is None
+    assert len(reproduce.references_for(str(tmp_path / "ref.csv"), paper, [])) == 3
+
+
+def test_the_gate_forks_where_its_low_level_phase_ends():
+    from prompted_explore.analysis.reproduce import gate_fork_steps
+
+    runs = pd.DataFrame({"tags.method": ["llm_sac_ppo_gate", "sac_shaping"], "params.gate.low_level_fraction": ["0.7", None],
+                         "params.budget.total_steps": ["30000", "30000"]})
+    assert gate_fork_steps(runs) == {"llm_sac_ppo_gate": 21000.0}
+    assert gate_fork_steps(runs[runs["tags.method"] == "sac_shaping"]) == {}

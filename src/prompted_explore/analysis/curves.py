@@ -100,9 +100,14 @@ def _reach_label(per_run: pd.DataFrame) -> str:
 
 
 def plot_time_to_success(curves: pd.DataFrame, out: Path, threshold: float = 0.7,
-                         methods: dict = TABLE_I, title: str | None = None) -> dict[str, Path]:
+                         methods: dict = TABLE_I, title: str | None = None, starts: dict[str, float] | None = None,
+                         references: dict[str, float] | None = None) -> dict[str, Path]:
     """Fig. 3: success against training steps per method, mean with a 95 % band, the threshold line,
-    and steps-to-threshold (mean over the runs that reached it) in the legend and as a marker."""
+    and steps-to-threshold (mean over the runs that reached it) in the legend and as a marker.
+
+    ``starts``: a method drawn only from that step (the PPO gate from its fork: before it, its run *is* the
+    LLM row's SAC phase, and drawing it there hides that row). ``references``: label -> success rate of a
+    policy that does not learn (the heuristic policy), drawn as a horizontal line."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -113,12 +118,15 @@ def plot_time_to_success(curves: pd.DataFrame, out: Path, threshold: float = 0.7
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
     for method, label in methods.items():
         s = summary[summary["method"] == method].sort_values("step")
+        start = (starts or {}).get(method)
+        s = s if start is None else s[s["step"] >= start]
         if s.empty:
             continue
         n = int(s["n"].max())
         per_run = reach[reach["method"] == method]
+        fork = "" if start is None else f", from its fork at {start:,.0f}"
         line, = ax.plot(s["step"], s["mean"], marker="o", ms=3,
-                        label=f"{label} (n={n}); to {threshold:g}: {_reach_label(per_run)}")
+                        label=f"{label} (n={n}{fork}); to {threshold:g}: {_reach_label(per_run)}")
         band = s["ci95"].fillna(0.0)
         ax.fill_between(s["step"], (s["mean"] - band).clip(0, 1), (s["mean"] + band).clip(0, 1),
                         color=line.get_color(), alpha=0.2, lw=0)
@@ -128,6 +136,8 @@ def plot_time_to_success(curves: pd.DataFrame, out: Path, threshold: float = 0.7
             ax.axvline(x, color=line.get_color(), ls=":", lw=1)
             ax.annotate(f"{x:,.0f}", (x, threshold), textcoords="offset points", xytext=(3, -12),
                         color=line.get_color(), fontsize=8)
+    for label, value in (references or {}).items():
+        ax.axhline(value, color="black", ls="-.", lw=1, label=f"{label}: {value:.3f}")
     ax.axhline(threshold, color="grey", ls="--", lw=1)
     ax.set_xlabel("training env steps")
     ax.set_ylabel("eval success rate (deterministic, LLM off)")

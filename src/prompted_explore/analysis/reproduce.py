@@ -39,11 +39,20 @@ from prompted_explore.analysis.curves import (
 )
 from prompted_explore.analysis.grasp_bias import grasp_bias_table, write_grasp_bias
 from prompted_explore.analysis.grasp_bias import to_markdown as grasp_bias_md
-from prompted_explore.analysis.table import TABLE_I, load_runs, table_one, to_markdown, write_table
+from prompted_explore.analysis.table import (
+    REFERENCE_POLICIES,
+    TABLE_I,
+    load_runs,
+    reference_runs,
+    table_one,
+    to_markdown,
+    write_table,
+)
 from prompted_explore.run_environment import write_meta
 from prompted_explore.tracking.mlflow_store import configured_tracking_uri, masked_uri
 
 ROOT = Path(__file__).resolve().parents[3]
+REFERENCE_RUNS = ROOT / "experiments" / "results" / "reference_policies" / "reference_runs.csv"
 PARTS = ("table", "ablation", "window")
 PROFILES = {
     "paper": {"budget": "paper", "seeds": [0, 1, 2, 3, 4], "t_guide": [1000, 2500, 10000]},
@@ -127,9 +136,20 @@ def launch(missing: list[Job], profile: dict, extra: list[str], tracking_uri: st
         subprocess.run(cmd, cwd=ROOT, check=True)
 
 
+def gate_fork_steps(runs: pd.DataFrame) -> dict[str, float]:
+    """Where the PPO gate's run leaves the SAC phase it shares with llm_sac_shaping (its fork), from its params."""
+    gate = runs[runs["tags.method"] == "llm_sac_ppo_gate"] if "tags.method" in runs else runs.iloc[0:0]
+    cols = ("params.gate.low_level_fraction", "params.budget.total_steps")
+    if gate.empty or not all(c in gate for c in cols):
+        return {}
+    fork = pd.to_numeric(gate[cols[0]]) * pd.to_numeric(gate[cols[1]])
+    return {"llm_sac_ppo_gate": float(fork.min())}
+
+
 def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]], planned: dict[Job, str],
-                  out: Path, title: str) -> dict:
-    """Everything from MLflow: per part, the FINISHED runs of its planned hashes."""
+                  out: Path, title: str, references: pd.DataFrame | None = None) -> dict:
+    """Everything from MLflow: per part, the FINISHED runs of its planned hashes; ``references`` (the
+    reference policies' rows, table.reference_runs) join Table I and Fig. 3."""
     runs = load_runs(tracking_uri, experiment)
     if "tags.config_hash" not in runs:
         runs = pd.DataFrame(columns=["run_id", "tags.method", "tags.config_hash", "metrics.final/success_rate"])
@@ -146,10 +166,15 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
     written: dict = {}
     sections = [f"# {title}", ""]
     if "table" in jobs:
-        t = table_one(part("table"))
+        refs = references if references is not None else pd.DataFrame(columns=["tags.method"])
+        t = table_one(pd.concat([part("table"), refs], ignore_index=True), {**TABLE_I, **REFERENCE_POLICIES})
         written["table"] = write_table(t, out)
         tab_curves = curves[curves["run_id"].isin(part("table")["run_id"])]
-        written["time_to_success"] = plot_time_to_success(tab_curves, out, title=f"Time to success ({title})")
+        heuristic = refs[refs["tags.method"] == "heuristic_policy"]
+        lines = {REFERENCE_POLICIES["heuristic_policy"]: float(heuristic["metrics.final/success_rate"].mean())} \
+            if len(heuristic) else {}
+        written["time_to_success"] = plot_time_to_success(tab_curves, out, title=f"Time to success ({title})",
+                                                          starts=gate_fork_steps(part("table")), references=lines)
         sections += ["## Table I", "", to_markdown(t), "", "![time to success](time_to_success.png)", ""]
     if "ablation" in jobs:
         from prompted_explore.analysis.ablation import to_markdown as ablation_md
@@ -194,6 +219,19 @@ def curve_columns(curves: pd.DataFrame) -> pd.DataFrame:
                       how="left")
 
 
+def references_for(option: str, profile: dict, overrides: list[str]) -> pd.DataFrame | None:
+    """The reference rows a reproduction shows: ``auto`` takes the committed file where it measured the same
+    final evaluation (paper budget, tuned evaluation set), a path takes that file, ``none`` nothing."""
+    if option == "none":
+        return None
+    if option == "auto":
+        tuned = not any(o.startswith("eval_set=") and o != "eval_set=tuned" for o in overrides)
+        if profile["budget"] != "paper" or not tuned or not REFERENCE_RUNS.exists():
+            return None
+        option = str(REFERENCE_RUNS)
+    return reference_runs(Path(option), profile["budget"], profile["seeds"])
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--profile", choices=sorted(PROFILES), default="paper")
@@ -211,6 +249,9 @@ def main(argv=None) -> int:
     ap.add_argument("--dry-run", action="store_true", help="list the missing runs, launch nothing")
     ap.add_argument("--build-only", action="store_true",
                     help="launch nothing: build the tables and figures from the runs the store already has")
+    ap.add_argument("--reference-runs", default="auto",
+                    help="the reference policies' reference_runs.csv for Table I and Fig. 3; auto: the committed one "
+                         "for the paper profile on the tuned evaluation set; none: leave them out")
     ap.add_argument("overrides", nargs="*", help="extra Hydra overrides applied to every run (part of its identity)")
     args = ap.parse_args(argv)
     profile = dict(PROFILES[args.profile])
@@ -229,7 +270,8 @@ def main(argv=None) -> int:
     if missing and not args.build_only:
         launch(missing, profile, args.overrides, args.tracking_uri, args.n_jobs, args.runs_dir)
     out = args.out or ROOT / "experiments" / "results" / args.profile
-    build_outputs(args.tracking_uri, args.experiment, jobs, planned, out, f"{args.profile} profile")
+    build_outputs(args.tracking_uri, args.experiment, jobs, planned, out, f"{args.profile} profile",
+                  references=references_for(args.reference_runs, profile, args.overrides))
     write_meta(out, "python -m prompted_explore.analysis.reproduce " + masked_uri(" ".join(argv if argv is not None else sys.argv[1:])),
                ROOT, profile=args.profile, parts=args.parts, seeds=profile["seeds"], planned_runs=len(planned),
                launched=[] if args.build_only else [list(m) for m in missing],

@@ -32,6 +32,22 @@ TABLE_I = {
     "sac_shaping": "SAC + reward shaping (no LLM)",
 }
 LEVELS = ("low", "medium", "high")
+# Reference rows, no learning (experiments/reference_policies.py): the policy on the same final evaluation
+REFERENCE_POLICIES = {
+    "heuristic_policy": "heuristic policy (no learning)",
+    "random_policy": "random valid primitive (no learning)",
+}
+
+
+def reference_runs(path: Path, budget: str, seeds: list[int]) -> pd.DataFrame:
+    """The reference policies' per-seed final evaluations (``reference_runs.csv``) as runs-frame rows
+    (``tags.method`` = ``<policy>_policy``, ``metrics.final/...``), for ``seeds`` only: each seed's row is that
+    seed's final evaluation set, so it sits in a table of the same seeds."""
+    df = pd.read_csv(path)
+    df = df[df["seed"].isin(seeds)]
+    out = df[[c for c in df.columns if c.startswith("final/")]].add_prefix("metrics.")
+    return out.assign(**{"tags.method": df["policy"] + "_policy", "tags.seed": df["seed"], BUDGET: budget,
+                         "run_id": "reference:" + df["policy"] + ":" + df["seed"].astype(str)})
 
 
 def paper_reference() -> dict:
@@ -163,8 +179,8 @@ def to_markdown(t: pd.DataFrame) -> str:
              "| avg steps (paper) | low | medium | high |", "|---|---|---|---|---|---|---|---|---|---|"]
     for _, r in t.iterrows():
         lines.append(
-            f"| {r['method']} | {r['budget']} | {r['seeds']} | {_pm(r['success_pct'], r['success_ci95'])} | {r['paper_success_pct']:.1f} "
-            f"| {_pm(r['avg_steps'], r['avg_steps_ci95'], 2)}{_fewer(r['avg_steps_seeds'], r['seeds'])} | {r['paper_avg_steps']:.2f} | "
+            f"| {r['method']} | {r['budget']} | {r['seeds']} | {_pm(r['success_pct'], r['success_ci95'])} | {_pm(r['paper_success_pct'], math.nan)} "
+            f"| {_pm(r['avg_steps'], r['avg_steps_ci95'], 2)}{_fewer(r['avg_steps_seeds'], r['seeds'])} | {_pm(r['paper_avg_steps'], math.nan, 2)} | "
             + " | ".join(_pm(r[f"success_pct/{lv}"], r[f"success_ci95/{lv}"]) for lv in LEVELS) + " |"
         )
     return "\n".join(lines)
