@@ -6,6 +6,7 @@ The heuristic is the rule whose candidates the compact prompt hands the LLM, so 
 has not surpassed its own guide (issue 25).
 
     python experiments/reference_policies.py [--seeds 0 1 2 3 4] [--out experiments/results/reference_policies]
+    python experiments/reference_policies.py --seeds 5 6 7 8 9 --eval-set heldout --out experiments/results/confirm_reference
 
 Writes reference_runs.csv (one row per policy and seed, final/* metrics), reference.md (mean ± 95 % CI
 over seeds, per level) and meta.json.
@@ -35,14 +36,15 @@ from prompted_explore.run_environment import write_meta  # noqa: E402
 POLICIES = ("heuristic", "random")
 
 
-def evaluate(policy_name: str, seed: int) -> dict:
-    cfg = paper_config(seed)
+def evaluate(policy_name: str, seed: int, eval_set: str = "tuned") -> dict:
+    cfg = paper_config(seed, (f"eval_set={eval_set}",))
     env = build_env(cfg, training=False)
     scenes = load_scene_dir(Path(cfg.paths.eval_scenes)) if cfg.budget.eval_scene_files else []
     policy = make_policy(policy_name, seed=seed, encode=env.encode_primitive)
     summary, rows = evaluate_policy(policy, env, cfg.budget.final_eval_episodes, seed, cfg.eval_set.seed_offset, scenes)
     env.close()
-    return {"policy": policy_name, "seed": seed, "episodes": len(rows), **metrics_from_summary(summary, "final")}
+    return {"policy": policy_name, "seed": seed, "eval_set": eval_set, "episodes": len(rows),
+            **metrics_from_summary(summary, "final")}
 
 
 def markdown(df: pd.DataFrame) -> str:
@@ -59,10 +61,11 @@ def markdown(df: pd.DataFrame) -> str:
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1, 2, 3, 4])
+    ap.add_argument("--eval-set", choices=("tuned", "heldout"), default="tuned", help="conf/eval_set/")
     ap.add_argument("--out", type=Path, default=ROOT / "experiments" / "results" / "reference_policies")
     args = ap.parse_args()
     t0 = time.time()
-    df = pd.DataFrame([evaluate(p, s) for p in POLICIES for s in args.seeds])
+    df = pd.DataFrame([evaluate(p, s, args.eval_set) for p in POLICIES for s in args.seeds])
     args.out.mkdir(parents=True, exist_ok=True)
     df.to_csv(args.out / "reference_runs.csv", index=False)
     text = markdown(df)
