@@ -50,10 +50,19 @@ def git_commit(root: str | Path) -> str:
 
 def write_meta(folder: Path, command: str, root: str | Path, **fields) -> Path:
     """A results folder's ``meta.json``: the command, the commit it ran at, the date, ``fields`` (wall
-    time, seeds, results ...) and the environment it ran in."""
+    time, seeds, results ...) and the environment it ran in. It follows the schema every results
+    folder's ``meta.json`` has (tests/test_results_meta.py): ``status`` "current" and ``superseded_by``
+    null unless ``fields`` say otherwise, and a ``wall_time_note`` where ``wall_time_s`` is missing or null."""
     folder.mkdir(parents=True, exist_ok=True)
-    meta = {"command": command, "commit": git_commit(root), "date": datetime.now(UTC).isoformat(timespec="seconds"),
-            **fields, "environment": environment()}
+    meta = {"command": command, "commit": git_commit(root), "date": datetime.now(UTC).isoformat(timespec="seconds")}
+    if "wall_time_s" not in fields:
+        meta["wall_time_s"] = None
+    meta.update(fields)
+    if meta["wall_time_s"] is None:
+        meta.setdefault("wall_time_note", "not measured by the command that wrote this meta.json")
+    meta.setdefault("status", "current")
+    meta.setdefault("superseded_by", None)
+    meta["environment"] = environment()
     path = folder / "meta.json"
     path.write_text(json.dumps(meta, indent=1) + "\n")
     return path
