@@ -50,6 +50,8 @@ def test_the_gate_fraction_and_every_bad_key_are_named_at_once():
                                 "algo.ppo.n_epochs=0"]))
     msg = str(e.value)
     assert "gate.low_level_fraction=1.0" in msg and "gate.mode_prior=2" in msg and "algo.ppo.n_epochs=0" in msg
+    with pytest.raises(ValueError, match=r"gate\.mode_prior=0\.2 \(must be in \[0\.5, 1\)"):
+        check_domains(_compose(["experiment=llm_sac_ppo_gate", "gate.mode_prior=0.2"]))  # the gate's own rule
 
 
 def test_train_refuses_before_it_opens_a_run(tmp_path):

@@ -61,7 +61,7 @@ DOMAINS: dict[str, tuple[Callable[[float], bool], str]] = {
     "gate.dual_lr": (NON_NEGATIVE, ">= 0"),
     "gate.lambda_init": (NON_NEGATIVE, ">= 0"),
     "gate.clearance": (POSITIVE, "> 0 m"),
-    "gate.mode_prior": (UNIT, "in [0, 1], or null (a uniform start)"),
+    "gate.mode_prior": (_in(0.5, 1.0, hi_open=True), "in [0.5, 1), or null (a uniform start)"),  # as ppo_gate.GateConfig
     "gate.low_level_fraction": (_in(0.0, 1.0, lo_open=True, hi_open=True), "in (0, 1)"),
 }
 
