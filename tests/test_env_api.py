@@ -212,3 +212,29 @@ def test_demo_main_job(tmp_path):
 
     res = main(["--out", str(tmp_path / "d.gif"), "--occlusion", "low", "--seed", "1"])
     assert res["success"] and (tmp_path / "d.gif").exists()
+
+
+def test_the_abstraction_is_plain_json_after_every_kind_of_outcome():
+    """Prompts write xi(s) as JSON (prompt.render_full, the GPT-4o mini prompt): every value must be a plain
+    Python one. A grasp whose descent stops on a block made a numpy bool and crashed the full prompt."""
+    import json
+
+    from prompted_explore.envs.primitives import PrimitiveOutcome
+    from prompted_explore.guidance.prompt import render_full
+
+    out = PrimitiveOutcome("grasp", descent_blocked=np.bool_(True), held=np.bool_(False), held_other=np.int64(2),
+                           target_lift=np.float64(0.01), blocks_moved=[np.int64(1)], sim_steps=np.int64(5))
+    d = out.as_dict()
+    assert json.loads(json.dumps(d)) == d and type(d["descent_blocked"]) is bool and type(d["held_other"]) is int
+    env = PushGraspEnv()
+    _, info = env.reset(seed=3, options={"occlusion": "high"})
+    rng = np.random.default_rng(0)
+    outcomes = set()
+    for _ in range(8):  # random primitives in clutter: grasps onto neighbours, pushes, misses
+        _, _, term, trunc, info = env.step(rng.uniform(-1, 1, env.action_space.shape).astype(np.float32))
+        render_full(info["abstraction"])  # raises on a non-JSON value
+        outcomes |= {k for a in info["abstraction"]["last_actions"] for k, v in a["outcome"].items() if v}
+        if term or trunc:
+            _, info = env.reset(seed=4, options={"occlusion": "high"})
+    env.close()
+    assert outcomes  # the loop did produce outcomes to write

@@ -64,16 +64,18 @@ class PrimitiveOutcome:
     sim_steps: int = 0
 
     def as_dict(self) -> dict:
+        """Plain Python values only: the dict goes into the scene abstraction, which prompts write as JSON
+        (a numpy bool from a pose comparison made ``prompt.render_full`` fail on such states)."""
         return {
             "primitive": self.primitive,
-            "descent_blocked": self.descent_blocked,
-            "grasp_attempted": self.grasp_attempted,
-            "grasp_aborted": self.grasp_aborted,
-            "held": self.held,
-            "held_other": self.held_other,
-            "target_lift": round(self.target_lift, 4),
-            "blocks_moved": list(self.blocks_moved),
-            "sim_steps": self.sim_steps,
+            "descent_blocked": bool(self.descent_blocked),
+            "grasp_attempted": bool(self.grasp_attempted),
+            "grasp_aborted": bool(self.grasp_aborted),
+            "held": bool(self.held),
+            "held_other": None if self.held_other is None else int(self.held_other),
+            "target_lift": round(float(self.target_lift), 4),
+            "blocks_moved": [int(i) for i in self.blocks_moved],
+            "sim_steps": int(self.sim_steps),
         }
 
 
@@ -164,7 +166,7 @@ class PrimitiveExecutor:
         z_pre = self._approach(bodies, sizes, x, y, z, yaw, r.cfg.finger_open, half)
         if z_pre > z:
             reached, _ = r.move_tool(np.array([x, y, z]), c.descend_speed, guard_force=c.guard_force)
-            out.descent_blocked = not reached and r.tool_pose()[0][2] > z + 0.005
+            out.descent_blocked = bool(not reached and r.tool_pose()[0][2] > z + 0.005)
         if out.descent_blocked and c.blocked_grasp == "abort":
             out.grasp_aborted = True
             r.move_tool(r.tool_pose()[0] + np.array([0.0, 0.0, 0.04]), c.lift_speed)
