@@ -31,6 +31,7 @@ import csv
 import json
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 import numpy as np
@@ -188,6 +189,7 @@ def main() -> int:
     ap.add_argument("--json", action="store_true")
     args = ap.parse_args()
     args.out.mkdir(parents=True, exist_ok=True)
+    t0 = time.time()
     results, all_rows = {}, []
     with tempfile.TemporaryDirectory() as tmp:
         for name in args.proposers:
@@ -208,6 +210,10 @@ def main() -> int:
         w.writerow(["proposer", *keys])
         for name, s in results.items():
             w.writerow([name, *[s[k] for k in keys]])
+    from prompted_explore.run_environment import write_meta
+
+    write_meta(args.out, "python experiments/eval_proposer.py " + " ".join(sys.argv[1:]), Path(__file__).resolve().parents[1],
+               wall_time_s=round(time.time() - t0, 1), proposers=args.proposers, per_level=args.per_level)
     print(md)
     if args.json:
         print(json.dumps(results))
