@@ -172,3 +172,15 @@ def test_the_held_out_evaluation_set_is_its_own_run_and_shares_no_scene_with_the
     tuned_files = {p.read_text().split("\n", 2)[2] for p in (root / tuned.eval_set.scenes).rglob("*.yaml")}
     held_files = {p.read_text().split("\n", 2)[2] for p in (root / held.eval_set.scenes).rglob("*.yaml")}
     assert len(tuned_files) == len(held_files) == 36 and not tuned_files & held_files
+
+
+def test_one_rule_decides_whether_a_run_is_guided(tmp_path):
+    from prompted_explore.run.builders import build_mixer
+    from prompted_explore.run_identity import is_guided
+
+    off_with_window = _compose(["experiment=sac_shaping", "guidance.t_guide=5000"], tmp_path)
+    assert not is_guided(off_with_window.guidance) and off_with_window.method == "sac_shaping"
+    assert build_mixer(off_with_window, tmp_path) == (None, None)  # named unguided, and built unguided
+    guided = _compose(["experiment=heuristic_sac_shaping"], tmp_path)
+    assert is_guided(guided.guidance) and build_mixer(guided, tmp_path)[0] is not None
+    assert not is_guided(_compose(["experiment=heuristic_sac_shaping", "guidance.t_guide=0"]).guidance)

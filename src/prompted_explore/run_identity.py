@@ -32,6 +32,12 @@ IDENTITY_FILE = "identity.json"
 PROPOSER_PREFIX = {"llm": "llm_", "heuristic": "heuristic_", "random": "random_"}
 
 
+def is_guided(guidance) -> bool:
+    """The one rule for "is this run guided?": a guidance other than ``off`` with a window of more than
+    zero env steps (identity, the method name and the mixer's builder all ask this)."""
+    return str(guidance.get("name")) != "off" and int(guidance.get("t_guide") or 0) > 0
+
+
 def identity(cfg: DictConfig) -> dict:
     """The resolved config without the volatile keys (paths, logging, resume, Hydra, run name) and
     without what the run never uses: the proposer of an unguided run, the gate's terms of a run
@@ -42,7 +48,7 @@ def identity(cfg: DictConfig) -> dict:
     kept = OmegaConf.merge(kept, {})  # a detached copy: interpolations resolve within it
     data = OmegaConf.to_container(kept, resolve=True)
     guidance = data.get("guidance") or {}
-    if guidance.get("name") == "off" or int(guidance.get("t_guide") or 0) <= 0:
+    if not is_guided(guidance):
         data.pop("proposer", None)  # never called: a proposer setting does not make another unguided run
     if (data.get("eval_set") or {}).get("name") == "tuned":
         data.pop("eval_set")  # the set every run before conf/eval_set/ used: their hashes stay as they were
@@ -67,7 +73,7 @@ def composed_method(cfg: DictConfig) -> str:
     Guided means a window of more than zero steps; the gate names the method whatever the shaping of
     its SAC phase; push_first and push_first_v0 are both Eq. (1), i.e. ``shaping``; push_goal (the
     goal-conditioned extension) is ``goal_shaping``, so it never mixes into Table I's Eq. (1) rows."""
-    guided = cfg.guidance.name != "off" and int(cfg.guidance.t_guide) > 0
+    guided = is_guided(cfg.guidance)
     prefix = PROPOSER_PREFIX.get(str(cfg.proposer.get("kind")), "llm_") if guided else ""
     if cfg.gate.enabled:
         mode = "ppo_gate"

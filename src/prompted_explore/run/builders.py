@@ -12,22 +12,25 @@ from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.monitor import Monitor
 
 from prompted_explore.agents.guided_sac import GuidedSAC
+from prompted_explore.agents.ppo_gate import GateConfig, GateEnv
 from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.guidance.factory import build_proposer
 from prompted_explore.guidance.mixer import EpsilonGreedyMixer
 from prompted_explore.guidance.schedule import EpsilonSchedule
+from prompted_explore.run_identity import is_guided
 from prompted_explore.shaping import PushFirstConfig, PushFirstShaping
 from prompted_explore.tracking.mlflow_store import import_mlflow
 from prompted_explore.tracking.sb3_writer import MLflowOutputFormat
 
 
-def build_env(cfg: DictConfig, training: bool):
+def build_env(cfg: DictConfig, training: bool, render_mode: str | None = None):
     """The training env (Eq. (1) shaping when enabled, SB3's Monitor) or the bare evaluation env:
-    unshaped task reward, no scene files (evaluation picks its scenes explicitly)."""
+    unshaped task reward, no scene files (evaluation picks its scenes explicitly; ``render_mode`` for the
+    final episode's GIF). The one place a run's envs are made from ``cfg.env``."""
     env_cfg = OmegaConf.to_container(cfg.env, resolve=True)
     if not training:
         env_cfg["scene_files"] = []
-    env = PushGraspEnv(config=env_cfg)
+    env = PushGraspEnv(render_mode=render_mode, config=env_cfg)
     if not training:
         return env
     if cfg.shaping.enabled:
@@ -37,9 +40,15 @@ def build_env(cfg: DictConfig, training: bool):
     return Monitor(env)
 
 
+def build_gate_env(cfg: DictConfig, low_level, gate_cfg: GateConfig, mixer) -> GateEnv:
+    """The gate's MDP over the unshaped training env (scene files as in training, no Monitor: PPO wraps it)."""
+    return GateEnv(PushGraspEnv(config=OmegaConf.to_container(cfg.env, resolve=True)), low_level, gate_cfg, mixer)
+
+
 def build_mixer(cfg: DictConfig, output_dir: Path):
-    """The ε-greedy mixer and its proposer, or (None, None) when the guidance window is closed."""
-    if cfg.guidance.t_guide <= 0:
+    """The ε-greedy mixer and its proposer, or (None, None) when the run is not guided (run_identity.is_guided:
+    ``guidance=off guidance.t_guide=5000`` is not guided, as its method name says)."""
+    if not is_guided(cfg.guidance):
         return None, None
     proposer = build_proposer(OmegaConf.to_container(cfg.proposer, resolve=True), output_dir, seed=cfg.seed,
                               cache_path=cfg.paths.get("proposal_cache"))

@@ -7,12 +7,10 @@ import csv
 import json
 from pathlib import Path
 
-from omegaconf import OmegaConf
-
-from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.envs.rendering import record_episode
 from prompted_explore.envs.scene import load_scene_dir
 from prompted_explore.evaluation.evaluator import evaluate_policy, metrics_from_summary
+from prompted_explore.run.builders import build_env
 from prompted_explore.run.context import RunContext
 from prompted_explore.run.phases import PhaseResult
 from prompted_explore.tracking.metric_buffer import BUFFER
@@ -56,8 +54,7 @@ def log_artifacts(ctx: RunContext, result: PhaseResult, rows: list[dict]) -> Non
 def record_gif(ctx: RunContext, result: PhaseResult) -> Path:
     """One high-occlusion episode of the final policy, rendered in the policy's own action frame and
     observation scaling."""
-    env = PushGraspEnv(render_mode="rgb_array", config={**OmegaConf.to_container(ctx.cfg.env, resolve=True),
-                                                        "scene_files": []})
+    env = build_env(ctx.cfg, training=False, render_mode="rgb_array")
     path = ctx.out / "episode.gif"
     record_episode(env, result.policy, path, seed=ctx.cfg.seed, options={"occlusion": "high"})
     env.close()

@@ -18,7 +18,6 @@ import shutil
 from collections.abc import Callable
 from dataclasses import dataclass, field
 
-from omegaconf import OmegaConf
 from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.monitor import Monitor
 
@@ -29,10 +28,10 @@ from prompted_explore.agents.low_level_snapshot import MODEL, PROPOSALS, Snapsho
 from prompted_explore.agents.ppo_gate import GateConfig, GateEnv, GatePolicy, ModePriorPolicy
 from prompted_explore.agents.run_state import GATE, RunState
 from prompted_explore.agents.run_state import SAC as SAC_PHASE
-from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.run.builders import (
     attach_mlflow_logger,
     build_env,
+    build_gate_env,
     build_model,
     load_low_level,
     set_torch_threads,
@@ -155,7 +154,7 @@ class TrainGate:
     def run(self, ctx: RunContext, prev: PhaseResult) -> PhaseResult:
         cfg, state, offset, low_level = ctx.cfg, prev.state, prev.steps, prev.model
         gate_cfg = _gate_config(cfg)
-        env = GateEnv(PushGraspEnv(config=OmegaConf.to_container(cfg.env, resolve=True)), low_level, gate_cfg, ctx.mixer)
+        env = build_gate_env(cfg, low_level, gate_cfg, ctx.mixer)
         ctx.closing.append(env)
         env.t = offset  # the guidance window counts env steps of the whole method
         gate, prior = None, gate_cfg.mode_prior
