@@ -17,6 +17,7 @@ from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.guidance.factory import build_proposer
 from prompted_explore.guidance.mixer import EpsilonGreedyMixer
 from prompted_explore.guidance.schedule import EpsilonSchedule
+from prompted_explore.run.seeds import RunSeeds
 from prompted_explore.run_identity import is_guided
 from prompted_explore.shaping import PushFirstConfig, PushFirstShaping
 from prompted_explore.tracking.mlflow_store import import_mlflow
@@ -50,10 +51,11 @@ def build_mixer(cfg: DictConfig, output_dir: Path):
     ``guidance=off guidance.t_guide=5000`` is not guided, as its method name says)."""
     if not is_guided(cfg.guidance):
         return None, None
-    proposer = build_proposer(OmegaConf.to_container(cfg.proposer, resolve=True), output_dir, seed=cfg.seed,
+    seeds = RunSeeds.of(cfg.seed)
+    proposer = build_proposer(OmegaConf.to_container(cfg.proposer, resolve=True), output_dir, seed=seeds.proposer,
                               cache_path=cfg.paths.get("proposal_cache"))
     schedule = EpsilonSchedule(cfg.guidance.t_guide, cfg.guidance.eps0, cfg.guidance.schedule)
-    return EpsilonGreedyMixer(proposer, schedule, seed=cfg.seed + 17), proposer
+    return EpsilonGreedyMixer(proposer, schedule, seed=seeds.mixer), proposer
 
 
 def build_model(cfg: DictConfig, env, mixer) -> GuidedSAC:
@@ -61,7 +63,7 @@ def build_model(cfg: DictConfig, env, mixer) -> GuidedSAC:
     set_torch_threads(cfg)
     a = cfg.algo
     model = GuidedSAC(
-        "MlpPolicy", env, mixer=mixer, seed=cfg.seed, device="cpu", verbose=0,
+        "MlpPolicy", env, mixer=mixer, seed=RunSeeds.of(cfg.seed).learner, device="cpu", verbose=0,
         learning_rate=a.learning_rate, buffer_size=a.buffer_size, batch_size=a.batch_size,
         learning_starts=a.learning_starts, gamma=a.gamma, tau=a.tau, train_freq=a.train_freq,
         gradient_steps=a.gradient_steps, ent_coef=a.ent_coef, target_entropy=_number_or_auto(a.target_entropy),

@@ -23,6 +23,7 @@ from prompted_explore.agents.checkpoint import read_checkpoint, replay_metrics, 
 from prompted_explore.agents.low_level_snapshot import PROPOSALS, find_snapshot, sac_phase_key
 from prompted_explore.agents.run_state import RunState
 from prompted_explore.run.builders import build_env, build_mixer
+from prompted_explore.run.seeds import RunSeeds
 from prompted_explore.run_environment import TAG_PREFIX, as_tags, git_commit
 from prompted_explore.run_identity import VOLATILE, check_resume, config_hash, resume_wanted, write_identity
 from prompted_explore.tracking.metric_buffer import BUFFER
@@ -73,7 +74,7 @@ class RunContext:
     def monitoring(self) -> Monitoring:
         """What the training callbacks evaluate and log, from ``budget`` and ``logger``."""
         b, lg = self.cfg.budget, self.cfg.logger
-        return Monitoring(b.eval_every, b.eval_episodes, tuple(b.thresholds), self.cfg.seed,
+        return Monitoring(b.eval_every, b.eval_episodes, tuple(b.thresholds), RunSeeds.of(self.cfg.seed).evaluation,
                           self.cfg.eval_set.seed_offset, self.total_steps, lg.log_every, lg.progress_bar, b.eval_early_every, b.eval_early_until)
 
     def snapshot_dir(self) -> Path | None:

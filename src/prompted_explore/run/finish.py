@@ -13,6 +13,7 @@ from prompted_explore.evaluation.evaluator import evaluate_policy, metrics_from_
 from prompted_explore.run.builders import build_env
 from prompted_explore.run.context import RunContext
 from prompted_explore.run.phases import PhaseResult
+from prompted_explore.run.seeds import RunSeeds
 from prompted_explore.tracking.metric_buffer import BUFFER
 from prompted_explore.tracking.mlflow_store import import_mlflow
 
@@ -56,7 +57,7 @@ def record_gif(ctx: RunContext, result: PhaseResult) -> Path:
     observation scaling."""
     env = build_env(ctx.cfg, training=False, render_mode="rgb_array")
     path = ctx.out / "episode.gif"
-    record_episode(env, result.policy, path, seed=ctx.cfg.seed, options={"occlusion": "high"})
+    record_episode(env, result.policy, path, seed=RunSeeds.of(ctx.cfg.seed).gif, options={"occlusion": "high"})
     env.close()
     return path
 
@@ -65,7 +66,7 @@ def finish(ctx: RunContext, result: PhaseResult) -> dict:
     """Evaluate the final policy, write final/* once (even if a kill came after it), log the artifacts."""
     cfg = ctx.cfg
     scenes = load_scene_dir(Path(cfg.paths.eval_scenes)) if cfg.budget.eval_scene_files else []
-    summary, rows = evaluate_policy(result.policy, ctx.eval_env, cfg.budget.final_eval_episodes, cfg.seed,
+    summary, rows = evaluate_policy(result.policy, ctx.eval_env, cfg.budget.final_eval_episodes, RunSeeds.of(cfg.seed).evaluation,
                                     cfg.eval_set.seed_offset, scenes)
     final = final_metrics(ctx, result, summary, len(rows))
     BUFFER.write_missing([(k, v, ctx.total_steps) for k, v in final.items()])

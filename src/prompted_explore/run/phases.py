@@ -37,6 +37,7 @@ from prompted_explore.run.builders import (
     set_torch_threads,
 )
 from prompted_explore.run.context import RunContext
+from prompted_explore.run.seeds import RunSeeds
 from prompted_explore.tracking.metric_buffer import BUFFER
 from prompted_explore.tracking.mlflow_store import import_mlflow
 
@@ -199,7 +200,7 @@ def _gate_config(cfg) -> GateConfig:
 def _new_gate(cfg, env: GateEnv) -> PPO:
     p, prior = cfg.algo.ppo, env.cfg.mode_prior
     policy, kwargs = ("MlpPolicy", {}) if prior is None else (ModePriorPolicy, {"mode_prior": prior})
-    return PPO(policy, Monitor(env), seed=cfg.seed, device="cpu", verbose=0, gamma=cfg.algo.gamma,
+    return PPO(policy, Monitor(env), seed=RunSeeds.of(cfg.seed).learner, device="cpu", verbose=0, gamma=cfg.algo.gamma,
                n_steps=p.n_steps, batch_size=p.batch_size, n_epochs=p.n_epochs, learning_rate=p.learning_rate,
                ent_coef=p.ent_coef, policy_kwargs={"net_arch": list(p.net_arch), **kwargs})
 
