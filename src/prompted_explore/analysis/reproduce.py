@@ -48,10 +48,10 @@ from prompted_explore.analysis.table import (
     to_markdown,
     write_table,
 )
+from prompted_explore.project import ROOT
 from prompted_explore.run_environment import write_meta
 from prompted_explore.tracking.mlflow_store import configured_tracking_uri, masked_uri
 
-ROOT = Path(__file__).resolve().parents[3]
 REFERENCE_RUNS = ROOT / "experiments" / "results" / "reference_policies" / "reference_runs.csv"
 PARTS = ("table", "ablation", "window")
 PROFILES = {

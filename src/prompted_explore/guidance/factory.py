@@ -16,6 +16,7 @@ from prompted_explore.guidance.proposer_conf import (
 )
 from prompted_explore.guidance.proposers import BaseProposer, HeuristicProposer, LLMProposer, RandomProposer
 from prompted_explore.guidance.validator import Validator, ValidatorConfig
+from prompted_explore.project import CONF
 
 
 def build_proposer(cfg, output_dir: str | Path | None = None, seed: int = 0, validator: Validator | None = None,
@@ -74,7 +75,7 @@ def load_proposer_config(name_or_path: str) -> dict:
 
     path = Path(name_or_path)
     if not path.suffix:
-        path = Path(__file__).resolve().parents[3] / "conf" / "proposer" / f"{name_or_path}.yaml"
+        path = CONF / "proposer" / f"{name_or_path}.yaml"
     if not path.exists():
         raise FileNotFoundError(f"no proposer config {name_or_path!r} ({path})")
     data = yaml.safe_load(path.read_text()) or {}

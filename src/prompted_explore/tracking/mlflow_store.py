@@ -16,6 +16,8 @@ from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from pathlib import Path
 
+from prompted_explore.project import ROOT
+
 # a key *word* naming a secret: api_key, openai_api_key, hf_token, client_secret — not max_tokens or tokenizer
 SECRET_KEY = re.compile(r"(?:^|_)(?:api_?key|token|secret|password)(?:$|_)", re.IGNORECASE)
 
@@ -138,7 +140,7 @@ def prepare_store(tracking_uri: str, experiment: str) -> str:
     return exp.experiment_id
 
 
-PROJECT_ROOT = Path(__file__).resolve().parents[3]
+PROJECT_ROOT = ROOT
 
 
 def configured_tracking_uri(root: Path = PROJECT_ROOT) -> str:
