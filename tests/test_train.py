@@ -454,3 +454,22 @@ def test_a_fresh_run_sets_an_earlier_attempts_proposal_records_aside(tmp_path):
     assert records and not any(r.get("from") == "an earlier attempt" for r in records)
     assert sum(r["valid"] for r in records) == res["action_sources"]["llm"]  # this run's proposals, each once
     assert (run_dir / "proposals.jsonl.stale-1").read_text() == stale
+
+
+@pytest.mark.parametrize("experiment", ["sac_shaping", "llm_sac_ppo_gate"])
+def test_sb3_hyperparameters_pass_through_from_the_yaml_and_none_is_dropped(experiment):
+    import inspect
+
+    from stable_baselines3 import PPO, SAC
+
+    from prompted_explore.run.builders import PROJECT_ALGO_KEYS, sb3_kwargs
+
+    cfg = _compose([f"experiment={experiment}"])
+    blocks = [(SAC, cfg.algo)] + ([(PPO, cfg.algo.ppo)] if cfg.algo.get("ppo") else [])
+    for cls, block in blocks:
+        params = inspect.signature(cls.__init__).parameters
+        unknown = [k for k in block if k not in params and k not in PROJECT_ALGO_KEYS]
+        assert unknown == [], f"{cls.__name__}: YAML keys that reach no constructor: {unknown}"
+        kw = sb3_kwargs(cls, block, seed=1)
+        assert all(kw[k] == block[k] for k in block if k in params and k not in ("target_entropy",) + PROJECT_ALGO_KEYS)
+        assert kw["policy_kwargs"] == {"net_arch": list(block.net_arch)} and kw["seed"] == 1

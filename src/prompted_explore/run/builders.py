@@ -3,6 +3,7 @@ guidance mixer and its proposer, the guided SAC, a given low level, and SB3's lo
 
 from __future__ import annotations
 
+import inspect
 from pathlib import Path
 
 import torch
@@ -58,17 +59,27 @@ def build_mixer(cfg: DictConfig, output_dir: Path):
     return EpsilonGreedyMixer(proposer, schedule, seed=seeds.mixer), proposer
 
 
+# keys of conf/algo/ that are the project's, not an SB3 constructor argument (tests check nothing else is dropped)
+PROJECT_ALGO_KEYS = ("name", "net_arch", "torch_threads", "ppo")
+
+
+def sb3_kwargs(algo_cls, conf, **fixed) -> dict:
+    """The constructor arguments of ``algo_cls`` (SAC, PPO) passed through from its YAML block, as
+    rl-baselines3-zoo does: every key the constructor takes, as written; ``net_arch`` becomes
+    ``policy_kwargs``, a numeric ``target_entropy`` a float. ``fixed``: what the run sets (seed, env, ...)."""
+    conf = OmegaConf.to_container(conf, resolve=True) if isinstance(conf, DictConfig) else dict(conf)
+    params = inspect.signature(algo_cls.__init__).parameters
+    kwargs = {k: v for k, v in conf.items() if k in params and k not in PROJECT_ALGO_KEYS}
+    if "target_entropy" in kwargs:
+        kwargs["target_entropy"] = _number_or_auto(kwargs["target_entropy"])
+    return {**kwargs, "policy_kwargs": {"net_arch": list(conf["net_arch"])}, **fixed}
+
+
 def build_model(cfg: DictConfig, env, mixer) -> GuidedSAC:
-    """SB3's SAC with the mixer in its collection; every hyperparameter from ``algo``."""
+    """SB3's SAC with the mixer in its collection; every hyperparameter from ``algo``, passed through."""
     set_torch_threads(cfg)
-    a = cfg.algo
-    model = GuidedSAC(
-        "MlpPolicy", env, mixer=mixer, seed=RunSeeds.of(cfg.seed).learner, device="cpu", verbose=0,
-        learning_rate=a.learning_rate, buffer_size=a.buffer_size, batch_size=a.batch_size,
-        learning_starts=a.learning_starts, gamma=a.gamma, tau=a.tau, train_freq=a.train_freq,
-        gradient_steps=a.gradient_steps, ent_coef=a.ent_coef, target_entropy=_number_or_auto(a.target_entropy),
-        policy_kwargs={"net_arch": list(a.net_arch)},
-    )
+    model = GuidedSAC("MlpPolicy", env, mixer=mixer, **sb3_kwargs(SAC, cfg.algo, seed=RunSeeds.of(cfg.seed).learner,
+                                                                  device="cpu", verbose=0))
     attach_mlflow_logger(model)
     return model
 

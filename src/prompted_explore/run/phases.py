@@ -34,6 +34,7 @@ from prompted_explore.run.builders import (
     build_gate_env,
     build_model,
     load_low_level,
+    sb3_kwargs,
     set_torch_threads,
 )
 from prompted_explore.run.context import RunContext
@@ -198,11 +199,12 @@ def _gate_config(cfg) -> GateConfig:
 
 
 def _new_gate(cfg, env: GateEnv) -> PPO:
-    p, prior = cfg.algo.ppo, env.cfg.mode_prior
-    policy, kwargs = ("MlpPolicy", {}) if prior is None else (ModePriorPolicy, {"mode_prior": prior})
-    return PPO(policy, Monitor(env), seed=RunSeeds.of(cfg.seed).learner, device="cpu", verbose=0, gamma=cfg.algo.gamma,
-               n_steps=p.n_steps, batch_size=p.batch_size, n_epochs=p.n_epochs, learning_rate=p.learning_rate,
-               ent_coef=p.ent_coef, policy_kwargs={"net_arch": list(p.net_arch), **kwargs})
+    prior = env.cfg.mode_prior
+    policy, extra = ("MlpPolicy", {}) if prior is None else (ModePriorPolicy, {"mode_prior": prior})
+    kwargs = sb3_kwargs(PPO, cfg.algo.ppo, seed=RunSeeds.of(cfg.seed).learner, device="cpu", verbose=0,
+                        gamma=cfg.algo.gamma)  # the gate's discount is the method's (potential-based shaping)
+    kwargs["policy_kwargs"].update(extra)
+    return PPO(policy, Monitor(env), **kwargs)
 
 
 def plan(ctx: RunContext) -> list:
