@@ -37,6 +37,7 @@ def test_every_domain_key_exists_in_some_composition():
     ("budget.final_eval_episodes=0", "budget.final_eval_episodes=0"),
     ("guidance.eps0=nan", "guidance.eps0=nan"),
     ("budget.thresholds=[0.7,1.5]", "budget.thresholds contains 1.5"),
+    ("env.task.max_primitives=0", "env.task.max_primitives=0 (must be >= 1"),
 ])
 def test_a_value_outside_its_domain_is_refused_with_its_key(override, named):
     with pytest.raises(ValueError, match="outside their domain") as e:

@@ -6,8 +6,17 @@ from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.envs.primitive_schema import Primitive, primitive_to_action
 from prompted_explore.shaping import PushFirstConfig, PushFirstShaping, shaped_reward
 
-CFG = PushFirstConfig(lambda_0=0.3, tau_cut=4, n_push=2, kappa_0=0.05, kappa_tax=0.2, b_grasp=1, w_time=0.5,
-                      lambda_time=0.02, eta=2.0, t_max=10, w_ws=0.1)
+# test numbers for the formula, not the project's values (those live in conf/shaping/, run.builders.shaping_config)
+BASE = dict(lambda_0=0.2, tau_cut=3.0, n_push=2, kappa_0=0.02, kappa_tax=0.1, b_grasp=2, w_time=1.0, lambda_time=0.01,
+            eta=1.0, t_max=10, w_ws=0.1, push_bonus="early")
+
+
+def config(**over) -> PushFirstConfig:
+    return PushFirstConfig(**{**BASE, **over})
+
+
+CFG = config(lambda_0=0.3, tau_cut=4, n_push=2, kappa_0=0.05, kappa_tax=0.2, b_grasp=1, w_time=0.5,
+             lambda_time=0.02, eta=2.0, t_max=10, w_ws=0.1)
 
 
 @pytest.mark.parametrize(
@@ -50,20 +59,20 @@ def test_wrapper_counts_per_episode_and_resets():
 
 def test_bad_config_is_rejected():
     with pytest.raises(ValueError):
-        PushFirstConfig(tau_cut=0)
+        config(tau_cut=0)
 
 
 def test_unblocking_bonus_is_paid_only_for_a_push_that_frees_a_closing_axis():
     """push_bonus=unblocking (the goal-conditioned extension): the same w_push, but only for a push that
     leaves an ungraspable target graspable; Eq. (1)'s early bonus pays any push."""
-    goal = PushFirstConfig(lambda_0=0.2, tau_cut=3, n_push=1, push_bonus="unblocking")
+    goal = config(lambda_0=0.2, tau_cut=3, n_push=1, push_bonus="unblocking")
     common = dict(r_task=0.0, is_push=True, tau=0, cnt_push=0, cnt_grasp=0, blocks_left_workspace=0)
     assert shaped_reward(goal, **common, unblocked=True)[1]["push_bonus"] == pytest.approx(0.2)
     assert shaped_reward(goal, **common, unblocked=False)[1]["push_bonus"] == 0.0
     assert shaped_reward(goal, **{**common, "cnt_push": 1}, unblocked=True)[1]["push_bonus"] == 0.0
-    assert shaped_reward(PushFirstConfig(lambda_0=0.2), **common)[1]["push_bonus"] == pytest.approx(0.2)
+    assert shaped_reward(config(lambda_0=0.2), **common)[1]["push_bonus"] == pytest.approx(0.2)
     with pytest.raises(ValueError, match="push_bonus"):
-        PushFirstConfig(push_bonus="always")
+        config(push_bonus="always")
 
 
 def test_unblocking_bonus_in_the_env_follows_the_scene():
@@ -71,7 +80,7 @@ def test_unblocking_bonus_in_the_env_follows_the_scene():
     then; in a low scene, where the target is graspable already, no push earns it."""
     from prompted_explore.guidance.heuristic import heuristic_primitive
 
-    goal = PushFirstConfig(lambda_0=0.2, tau_cut=3, n_push=1, push_bonus="unblocking")
+    goal = config(lambda_0=0.2, tau_cut=3, n_push=1, push_bonus="unblocking")
     env = PushFirstShaping(PushGraspEnv(motion={"blocked_grasp": "abort"}), goal)
     paid = freed = 0
     for i in range(8):

@@ -64,6 +64,15 @@ def _smoke(tmp_path, extra):
     return cfg, train(cfg)
 
 
+
+def _gate(**over):
+    """Test numbers for the gate's MDP (not the project's values: those live in conf/gate/, builders.gate_config)."""
+    from prompted_explore.agents.ppo_gate import GateConfig
+
+    base = dict(k_prog=0.5, k_grasp=0.02, gamma=0.95, target_grasp_rate=0.5, dual_lr=0.05, lambda_init=0.0,
+                clearance=0.04, mode_prior=None)
+    return GateConfig(**{**base, **over})
+
 def _metrics(tmp_path, run_id):
     import mlflow
 
@@ -142,7 +151,7 @@ def test_dual_ascent_on_the_grasp_rate():
 
 
 def test_gate_reward_is_potential_based():
-    from prompted_explore.agents.ppo_gate import GateConfig, GateEnv
+    from prompted_explore.agents.ppo_gate import GateEnv
     from prompted_explore.envs.env import PushGraspEnv
 
     class FixedLowLevel:  # a test double for the SAC low level: a fixed, harmless push in the air
@@ -153,7 +162,7 @@ def test_gate_reward_is_potential_based():
             a[5:9] = [-1.0, -1.0, 1.0, -1.0]
             return a, None
 
-    env = GateEnv(PushGraspEnv(max_primitives=3), FixedLowLevel(), GateConfig(k_prog=1.0, gamma=0.9, k_grasp=0.1))
+    env = GateEnv(PushGraspEnv(max_primitives=3), FixedLowLevel(), _gate(k_prog=1.0, gamma=0.9, k_grasp=0.1))
     env.reset(seed=0, options={"occlusion": "low"})
     _, r, *_ = env.step(0)  # push: the target stays free, Phi = 1 -> 1 * (0.9 * 1 - 1) = -0.1
     assert r == pytest.approx(-0.1, abs=1e-6)
@@ -192,10 +201,10 @@ def test_an_untrained_gate_with_the_mode_prior_follows_the_low_levels_mode(prior
     import torch as th
     from stable_baselines3 import PPO
 
-    from prompted_explore.agents.ppo_gate import GateConfig, GateEnv, GatePolicy, ModePriorPolicy, with_mode
+    from prompted_explore.agents.ppo_gate import GateEnv, GatePolicy, ModePriorPolicy, with_mode
     from prompted_explore.envs.env import PushGraspEnv
 
-    env = GateEnv(PushGraspEnv(max_primitives=3), _ModeLowLevel(), GateConfig(mode_prior=prior))
+    env = GateEnv(PushGraspEnv(max_primitives=3), _ModeLowLevel(), _gate(mode_prior=prior))
     obs, _ = env.reset(seed=0, options={"occlusion": "low"})
     assert env.observation_space.shape[0] == obs.shape[0] == env.env.observation_space.shape[0] + 1
     gate = PPO(ModePriorPolicy, env, seed=0, device="cpu", n_steps=8, batch_size=8,
@@ -210,7 +219,7 @@ def test_an_untrained_gate_with_the_mode_prior_follows_the_low_levels_mode(prior
         p_follow = float(dist.distribution.probs[0, want].detach())
         assert p_follow == pytest.approx(prior, abs=0.02)  # f(s) starts near 0 (SB3's output gain 0.01)
     # the uniform gate (mode_prior None) sees no mode feature and starts at p ~ 0.5
-    env_u = GateEnv(PushGraspEnv(max_primitives=3), _ModeLowLevel(), GateConfig())
+    env_u = GateEnv(PushGraspEnv(max_primitives=3), _ModeLowLevel(), _gate())
     env_u.reset(seed=0, options={"occlusion": "low"})
     gate_u = PPO("MlpPolicy", env_u, seed=0, device="cpu", n_steps=8, batch_size=8)
     probs = gate_u.policy.get_distribution(th.as_tensor(obs[:-1])[None]).distribution.probs.detach()
@@ -221,7 +230,7 @@ def test_an_untrained_gate_with_the_mode_prior_follows_the_low_levels_mode(prior
 def test_a_relative_grasp_rate_target_is_the_low_levels_own_rate():
     """target_grasp_rate null: lambda grows only when the gate grasps more often than the low level
     would have in the same states; following the low level leaves it at 0."""
-    from prompted_explore.agents.ppo_gate import DualGraspRate, GateConfig, GateEnv
+    from prompted_explore.agents.ppo_gate import DualGraspRate, GateEnv
     from prompted_explore.envs.env import PushGraspEnv
 
     d = DualGraspRate(target=None, lr=0.1)
@@ -238,7 +247,7 @@ def test_a_relative_grasp_rate_target_is_the_low_levels_own_rate():
             a[0], a[5:9] = -1.0, [-1.0, -1.0, 1.0, -1.0]
             return a, None
 
-    cfg = GateConfig(target_grasp_rate=None, dual_lr=0.1, mode_prior=0.9)
+    cfg = _gate(target_grasp_rate=None, dual_lr=0.1, mode_prior=0.9)
     follow = GateEnv(PushGraspEnv(max_primitives=3), PushingLowLevel(), cfg)
     follow.reset(seed=0, options={"occlusion": "low"})
     done = False
@@ -257,12 +266,11 @@ def test_a_relative_grasp_rate_target_is_the_low_levels_own_rate():
 
 
 def test_gate_mode_prior_out_of_range_is_refused():
-    from prompted_explore.agents.ppo_gate import GateConfig
 
     with pytest.raises(ValueError, match="mode_prior"):
-        GateConfig(mode_prior=1.0)
+        _gate(mode_prior=1.0)
     with pytest.raises(ValueError, match="mode_prior"):
-        GateConfig(mode_prior=0.2)
+        _gate(mode_prior=0.2)
 
 
 def _kill_and_resume(tmp_path, overrides, killed_when, total, resume="true"):
@@ -389,11 +397,15 @@ def test_sweep_parent_resolves_a_store_under_the_project_root(tmp_path):
 
 
 def test_a_failing_sweep_job_is_recorded_and_the_others_finish(tmp_path):
-    # max_primitives=0 makes the shaping config invalid: that job fails, the other must still run
-    runs = _sweep(tmp_path, ["experiment=sac_shaping", "env.task.max_primitives=5,0"])
-    children = {r.data.params.get("env.task.max_primitives"): r for r in runs if r.data.tags.get("mlflow.parentRunId")}
-    assert children["5"].info.status == "FINISHED" and "final/success_rate" in children["5"].data.metrics
-    assert children["0"].info.status == "FAILED"
+    # a broken scene file fails that job once its run is open (the training env loads it); the other must
+    # still run. (A config value outside its domain fails before any run opens: test_config_domains.py.)
+    broken = tmp_path / "broken.yaml"
+    broken.write_text("format: not-a-scene\n")
+    runs = _sweep(tmp_path, ["experiment=sac_shaping", f"env.scene_files=[],[{broken}]"])
+    children = sorted((r for r in runs if r.data.tags.get("mlflow.parentRunId")), key=lambda r: r.info.status)
+    assert [c.info.status for c in children] == ["FAILED", "FINISHED"]
+    assert str(broken) in children[0].data.params["env.scene_files"]
+    assert "final/success_rate" in children[1].data.metrics
 
 
 def test_hard_variant_options_restore_the_first_setting():
@@ -473,3 +485,20 @@ def test_sb3_hyperparameters_pass_through_from_the_yaml_and_none_is_dropped(expe
         kw = sb3_kwargs(cls, block, seed=1)
         assert all(kw[k] == block[k] for k in block if k in params and k not in ("target_entropy",) + PROJECT_ALGO_KEYS)
         assert kw["policy_kwargs"] == {"net_arch": list(block.net_arch)} and kw["seed"] == 1
+
+
+def test_the_runtime_configs_come_from_the_yaml_alone():
+    """No second set of defaults: the dataclasses have none, and the builders fill every field from conf/."""
+    import dataclasses
+
+    from prompted_explore.agents.ppo_gate import GateConfig
+    from prompted_explore.run.builders import gate_config, shaping_config
+    from prompted_explore.shaping import PushFirstConfig
+
+    for cls in (GateConfig, PushFirstConfig):
+        assert all(f.default is dataclasses.MISSING for f in dataclasses.fields(cls)), cls.__name__
+    cfg = _compose(["experiment=llm_sac_ppo_gate"])
+    g = gate_config(cfg)
+    assert (g.gamma, g.mode_prior, g.target_grasp_rate) == (cfg.algo.gamma, cfg.gate.mode_prior, cfg.gate.target_grasp_rate)
+    s = shaping_config(cfg)
+    assert (s.lambda_0, s.n_push, s.t_max) == (cfg.shaping.lambda_0, cfg.shaping.n_push, cfg.env.task.max_primitives)

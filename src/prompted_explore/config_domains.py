@@ -22,6 +22,7 @@ NON_NEGATIVE, POSITIVE, UNIT = (lambda v: v >= 0), (lambda v: v > 0), _in(0.0, 1
 OPEN_UNIT_RIGHT = _in(0.0, 1.0, lo_open=True)
 DOMAINS: dict[str, tuple[Callable[[float], bool], str]] = {
     "seed": (NON_NEGATIVE, ">= 0"),
+    "env.task.max_primitives": (POSITIVE, ">= 1 primitive per episode"),
     "guidance.t_guide": (NON_NEGATIVE, ">= 0 env steps (0: no guidance)"),
     "guidance.eps0": (UNIT, "in [0, 1]"),
     "budget.total_steps": (POSITIVE, "> 0 env steps"),

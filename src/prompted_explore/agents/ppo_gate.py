@@ -49,14 +49,17 @@ from prompted_explore.envs.primitive_schema import GRASP_SLICE, PUSH_SLICE
 
 @dataclass(frozen=True)
 class GateConfig:
-    k_prog: float = 0.5
-    k_grasp: float = 0.02
-    gamma: float = 0.95  # must equal the learner's gamma (potential-based shaping)
-    target_grasp_rate: float | None = 0.5  # None: the low level's own rate in the episode's states
-    dual_lr: float = 0.05
-    lambda_init: float = 0.0
-    clearance: float = 0.04  # room a finger needs beside the target (m), normalises Phi
-    mode_prior: float | None = None  # P(untrained gate picks the low level's mode); None: uniform start
+    """The gate's reward terms and start. No defaults: the values live once, in conf/gate/ppo.yaml and
+    ``algo.gamma`` (run.builders.gate_config)."""
+
+    k_prog: float
+    k_grasp: float
+    gamma: float  # must equal the learner's gamma (potential-based shaping)
+    target_grasp_rate: float | None  # None: the low level's own rate in the episode's states
+    dual_lr: float
+    lambda_init: float
+    clearance: float  # room a finger needs beside the target (m), normalises Phi
+    mode_prior: float | None  # P(untrained gate picks the low level's mode); None: uniform start
 
     def __post_init__(self) -> None:
         if self.mode_prior is not None and not 0.5 <= self.mode_prior < 1.0:
@@ -137,10 +140,10 @@ class GateEnv(gym.Wrapper):
     """Turns PushGrasp-v0 into the gate's MDP: actions {0: push, 1: grasp}, the gate reward above.
     Under ``mode_prior`` its observation ends with the low level's mode for that observation."""
 
-    def __init__(self, env: gym.Env, low_level, config: GateConfig | None = None, mixer=None) -> None:
+    def __init__(self, env: gym.Env, low_level, config: GateConfig, mixer=None) -> None:
         super().__init__(env)
         self.low_level = low_level
-        self.cfg = config or GateConfig()
+        self.cfg = config
         self.mixer = mixer
         self.dual = DualGraspRate(self.cfg.target_grasp_rate, self.cfg.dual_lr, self.cfg.lambda_init)
         self.action_space = gym.spaces.Discrete(2)

@@ -36,10 +36,21 @@ def build_env(cfg: DictConfig, training: bool, render_mode: str | None = None):
     if not training:
         return env
     if cfg.shaping.enabled:
-        params = {k: v for k, v in OmegaConf.to_container(cfg.shaping, resolve=True, throw_on_missing=True).items()
-                  if k not in ("name", "enabled")}
-        env = PushFirstShaping(env, PushFirstConfig(**params))
+        env = PushFirstShaping(env, shaping_config(cfg))
     return Monitor(env)
+
+
+def shaping_config(cfg: DictConfig) -> PushFirstConfig:
+    """Eq. (1)'s coefficients from the shaping group (every field, no defaults in code)."""
+    params = OmegaConf.to_container(cfg.shaping, resolve=True, throw_on_missing=True)
+    return PushFirstConfig(**{k: v for k, v in params.items() if k not in ("name", "enabled")})
+
+
+def gate_config(cfg: DictConfig) -> GateConfig:
+    """The gate's terms from the gate group, its discount the method's (``algo.gamma``)."""
+    g = cfg.gate
+    return GateConfig(k_prog=g.k_prog, k_grasp=g.k_grasp, gamma=cfg.algo.gamma, target_grasp_rate=g.target_grasp_rate,
+                      dual_lr=g.dual_lr, lambda_init=g.lambda_init, clearance=g.clearance, mode_prior=g.mode_prior)
 
 
 def build_gate_env(cfg: DictConfig, low_level, gate_cfg: GateConfig, mixer) -> GateEnv:

@@ -25,7 +25,7 @@ from prompted_explore.agents.callbacks import TrainingCallback
 from prompted_explore.agents.checkpoint import CheckpointCallback, continue_from, restore_model
 from prompted_explore.agents.guided_sac import GuidedSAC
 from prompted_explore.agents.low_level_snapshot import MODEL, PROPOSALS, SnapshotCallback, donor_metrics
-from prompted_explore.agents.ppo_gate import GateConfig, GateEnv, GatePolicy, ModePriorPolicy
+from prompted_explore.agents.ppo_gate import GateEnv, GatePolicy, ModePriorPolicy
 from prompted_explore.agents.run_state import GATE, RunState
 from prompted_explore.agents.run_state import SAC as SAC_PHASE
 from prompted_explore.run.builders import (
@@ -33,6 +33,7 @@ from prompted_explore.run.builders import (
     build_env,
     build_gate_env,
     build_model,
+    gate_config,
     load_low_level,
     sb3_kwargs,
     set_torch_threads,
@@ -155,7 +156,7 @@ class TrainGate:
 
     def run(self, ctx: RunContext, prev: PhaseResult) -> PhaseResult:
         cfg, state, offset, low_level = ctx.cfg, prev.state, prev.steps, prev.model
-        gate_cfg = _gate_config(cfg)
+        gate_cfg = gate_config(cfg)
         env = build_gate_env(cfg, low_level, gate_cfg, ctx.mixer)
         ctx.closing.append(env)
         env.t = offset  # the guidance window counts env steps of the whole method
@@ -191,11 +192,6 @@ class TrainGate:
             ctx.run_id, GATE, offset + n, n, cb.state(), ctx.mixer_state(), low_steps=offset,
             sac_sources=dict(prev.sources), sac_history=list(prev.history), gate_env=env.state()), step_offset=offset)]
 
-
-def _gate_config(cfg) -> GateConfig:
-    g = cfg.gate
-    return GateConfig(k_prog=g.k_prog, k_grasp=g.k_grasp, gamma=cfg.algo.gamma, target_grasp_rate=g.target_grasp_rate,
-                      dual_lr=g.dual_lr, lambda_init=g.lambda_init, clearance=g.clearance, mode_prior=g.mode_prior)
 
 
 def _new_gate(cfg, env: GateEnv) -> PPO:

@@ -31,18 +31,21 @@ PUSH_BONUS = ("early", "unblocking")
 
 @dataclass(frozen=True)
 class PushFirstConfig:
-    lambda_0: float = 0.2
-    tau_cut: float = 3.0
-    n_push: int = 2
-    kappa_0: float = 0.02
-    kappa_tax: float = 0.1
-    b_grasp: int = 2
-    w_time: float = 1.0
-    lambda_time: float = 0.01
-    eta: float = 1.0
-    t_max: int = 10
-    w_ws: float = 0.1
-    push_bonus: str = "early"  # early (Eq. (1)) | unblocking (only pushes that free a closing axis)
+    """Eq. (1)'s coefficients. No defaults: the values live once, in conf/shaping/push_first.yaml
+    (run.builders.shaping_config); a library user spells them out."""
+
+    lambda_0: float
+    tau_cut: float
+    n_push: int
+    kappa_0: float
+    kappa_tax: float
+    b_grasp: int
+    w_time: float
+    lambda_time: float
+    eta: float
+    t_max: int
+    w_ws: float
+    push_bonus: str  # early (Eq. (1)) | unblocking (only pushes that free a closing axis)
 
     def __post_init__(self) -> None:
         if self.push_bonus not in PUSH_BONUS:
@@ -70,9 +73,9 @@ def shaped_reward(cfg: PushFirstConfig, r_task: float, is_push: bool, tau: int, 
 class PushFirstShaping(gym.Wrapper):
     """Replaces the env's reward with Eq. (1); ``info['shaping']`` holds the terms and the task reward."""
 
-    def __init__(self, env: gym.Env, config: PushFirstConfig | None = None) -> None:
+    def __init__(self, env: gym.Env, config: PushFirstConfig) -> None:
         super().__init__(env)
-        self.cfg = config or PushFirstConfig()
+        self.cfg = config
         self._tau = 0
         self._cnt_push = 0
         self._cnt_grasp = 0
