@@ -9,6 +9,7 @@ import sqlite3
 import mlflow
 from omegaconf import open_dict
 
+from prompted_explore.cpu_share import thread_share
 from prompted_explore.train import train
 from run_fingerprint import _cfg, fingerprint
 
@@ -22,6 +23,8 @@ def _run(tmp, name, cache):
     result = train(cfg)
     records = [json.loads(line) for line in (tmp / name / "proposals.jsonl").read_text().splitlines()]
     client = mlflow.tracking.MlflowClient(tracking_uri=f"sqlite:///{tmp}/mlflow.db")
+    # the threads the model got are on the run (a lone run here: its configured count, capped at the CPUs)
+    assert client.get_run(result["run_id"]).data.tags["embedded_threads"] == str(thread_share(cfg.proposer.embedded.n_threads))
     return fingerprint(client, result), records
 
 

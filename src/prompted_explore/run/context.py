@@ -22,10 +22,11 @@ from prompted_explore.agents.callbacks import Monitoring
 from prompted_explore.agents.checkpoint import read_checkpoint, replay_metrics, rewind_proposals, write_checkpoint
 from prompted_explore.agents.low_level_snapshot import PROPOSALS, find_snapshot, sac_phase_key
 from prompted_explore.agents.run_state import RunState
+from prompted_explore.cpu_share import thread_share
 from prompted_explore.run.builders import build_env, build_mixer
 from prompted_explore.run.seeds import RunSeeds
 from prompted_explore.run_environment import TAG_PREFIX, as_tags, git_commit
-from prompted_explore.run_identity import VOLATILE, check_resume, config_hash, resume_wanted, write_identity
+from prompted_explore.run_identity import VOLATILE, check_resume, config_hash, is_guided, resume_wanted, write_identity
 from prompted_explore.tracking.metric_buffer import BUFFER
 from prompted_explore.tracking.mlflow_store import (
     TrackingServerLost,
@@ -128,6 +129,16 @@ def _set_aside_stale_records(out: Path) -> Path | None:
     return aside
 
 
+def _embedded_threads(cfg: DictConfig) -> dict[str, str]:
+    """How many threads the embedded model of a guided run really gets (its configured count capped at the
+    sweep job's CPU share, cpu_share.thread_share): the answers do not depend on it (measured, docs/
+    reproducibility.md), its speed does."""
+    emb = cfg.proposer.get("embedded")
+    if emb is None or not is_guided(cfg.guidance) or not str(cfg.proposer.get("model", "")).startswith("embedded/"):
+        return {}
+    return {"embedded_threads": str(thread_share(int(emb.n_threads)))}
+
+
 def _record_start(cfg: DictConfig, out: Path, tags: dict) -> None:
     """A fresh run's params, tags, resolved config and command line."""
     mlflow = import_mlflow()
@@ -214,7 +225,7 @@ def open_run(cfg: DictConfig) -> Iterator[RunContext]:
     with _mlflow_run(cfg, out, start) as run:
         runtime = as_tags()
         if resumed is None:
-            _record_start(cfg, out, {**tags, **runtime})
+            _record_start(cfg, out, {**tags, **runtime, **_embedded_threads(cfg)})
         else:
             _check_environment_on_resume(run.info.run_id, runtime)
             replay_metrics(out / "checkpoint")
