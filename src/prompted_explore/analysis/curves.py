@@ -101,7 +101,7 @@ def _reach_label(per_run: pd.DataFrame) -> str:
 
 def plot_time_to_success(curves: pd.DataFrame, out: Path, threshold: float = 0.7,
                          methods: dict = TABLE_I, title: str | None = None, starts: dict[str, float] | None = None,
-                         references: dict[str, float] | None = None) -> dict[str, Path]:
+                         references: dict[str, float] | None = None, stem: str = "time_to_success") -> dict[str, Path]:
     """Fig. 3: success against training steps per method, mean with a 95 % band, the threshold line,
     and steps-to-threshold (mean over the runs that reached it) in the legend and as a marker.
 
@@ -143,9 +143,9 @@ def plot_time_to_success(curves: pd.DataFrame, out: Path, threshold: float = 0.7
     ax.set_ylabel("eval success rate (deterministic, LLM off)")
     ax.set_ylim(-0.02, 1.02)
     ax.set_title(title or "Time to success")
-    ax.legend(fontsize=7, loc="upper left")
+    ax.legend(fontsize=7, loc="lower right")  # the curves rise through the upper left and run along the top
     ax.grid(alpha=0.3)
-    return _save(fig, Path(out), "time_to_success")
+    return _save(fig, Path(out), stem)
 
 
 def window_summary(runs: pd.DataFrame, curves: pd.DataFrame, threshold: float = 0.7,

@@ -136,6 +136,14 @@ def launch(missing: list[Job], profile: dict, extra: list[str], tracking_uri: st
         subprocess.run(cmd, cwd=ROOT, check=True)
 
 
+def _heuristic_line(references: pd.DataFrame | None) -> dict[str, float]:
+    """The heuristic policy's mean final success, for Fig. 3's horizontal line (empty without references)."""
+    if references is None:
+        return {}
+    h = references[references["tags.method"] == "heuristic_policy"]
+    return {REFERENCE_POLICIES["heuristic_policy"]: float(h["metrics.final/success_rate"].mean())} if len(h) else {}
+
+
 def gate_fork_steps(runs: pd.DataFrame) -> dict[str, float]:
     """Where the PPO gate's run leaves the SAC phase it shares with llm_sac_shaping (its fork), from its params."""
     gate = runs[runs["tags.method"] == "llm_sac_ppo_gate"] if "tags.method" in runs else runs.iloc[0:0]
@@ -170,18 +178,23 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
         t = table_one(pd.concat([part("table"), refs], ignore_index=True), {**TABLE_I, **REFERENCE_POLICIES})
         written["table"] = write_table(t, out)
         tab_curves = curves[curves["run_id"].isin(part("table")["run_id"])]
-        heuristic = refs[refs["tags.method"] == "heuristic_policy"]
-        lines = {REFERENCE_POLICIES["heuristic_policy"]: float(heuristic["metrics.final/success_rate"].mean())} \
-            if len(heuristic) else {}
         written["time_to_success"] = plot_time_to_success(tab_curves, out, title=f"Time to success ({title})",
-                                                          starts=gate_fork_steps(part("table")), references=lines)
+                                                          starts=gate_fork_steps(part("table")),
+                                                          references=_heuristic_line(references))
         sections += ["## Table I", "", to_markdown(t), "", "![time to success](time_to_success.png)", ""]
     if "ablation" in jobs:
         from prompted_explore.analysis.ablation import to_markdown as ablation_md
 
         a = ablation_table(part("ablation"), curves)
         written["ablation"] = write_ablation(a, out)
-        sections += ["## Proposer and shaping ablation", "", ablation_md(a), ""]
+        guides = {m: f"{m} ({ABLATION[m][0]} guide)" for m in ("llm_sac_shaping", "heuristic_sac_shaping",
+                                                               "random_sac_shaping", "sac_shaping")}
+        abl_curves = curves[curves["run_id"].isin(part("ablation")["run_id"])]
+        written["time_to_success_guides"] = plot_time_to_success(
+            abl_curves, out, methods=guides, title=f"Which guide? ({title})", stem="time_to_success_guides",
+            references=_heuristic_line(references))
+        sections += ["## Proposer and shaping ablation", "", ablation_md(a), "",
+                     "![which guide](time_to_success_guides.png)", ""]
     if "window" in jobs:
         w = window_summary(part("window"), curves)
         w.to_csv(out / "window.csv", index=False)
