@@ -9,7 +9,7 @@ from pathlib import Path
 SRC = Path(__file__).resolve().parents[1] / "src" / "prompted_explore"
 # rank of each part of the package: a module may import only parts of the same or a lower rank
 RANK = {
-    "cpu_pin": 0, "cpu_share": 0, "run_environment": 0, "config_schema": 0, "config_domains": 0, "project": 0, "run_identity": 0,
+    "cpu_pin": 0, "cpu_share": 0, "run_environment": 0, "run_files": 0, "config_schema": 0, "config_domains": 0, "project": 0, "run_identity": 0,
     "envs": 1,
     "guidance": 2, "shaping": 2,
     "agents": 3, "evaluation": 3, "tracking": 3,

@@ -27,8 +27,10 @@ from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf
 
+from prompted_explore.run_files import CHECKPOINT, CHECKPOINT_OLD, IDENTITY
+
 VOLATILE = ("paths", "logger", "resume", "hydra", "run_name")
-IDENTITY_FILE = "identity.json"
+IDENTITY_FILE = IDENTITY
 PROPOSER_PREFIX = {"llm": "llm_", "heuristic": "heuristic_", "random": "random_"}
 
 
@@ -176,7 +178,7 @@ def resume_wanted(cfg: DictConfig, out: Path, has_checkpoint: bool) -> bool:
         return True
     stale = Path(out) / f"stale-{recorded}"
     stale.mkdir(exist_ok=True)
-    for name in ("checkpoint", "checkpoint.old", IDENTITY_FILE):
+    for name in (CHECKPOINT, CHECKPOINT_OLD, IDENTITY_FILE):
         if (Path(out) / name).exists():
             shutil.move(str(Path(out) / name), str(stale / name))
     print(f"resume=auto: the checkpoint in {out} belongs to another config ({recorded}); set aside in {stale}, "

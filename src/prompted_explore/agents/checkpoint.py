@@ -17,8 +17,8 @@ import torch
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
-from prompted_explore.agents.low_level_snapshot import PROPOSALS
 from prompted_explore.agents.run_state import RunState, atomic_dir, recover_dir
+from prompted_explore.run_files import MODEL, PROPOSALS
 from prompted_explore.tracking.metric_buffer import BUFFER
 
 STATE = "state.json"
@@ -68,7 +68,7 @@ def write_checkpoint(directory: Path, state: RunState, model=None, metrics: list
     logged since the previous checkpoint."""
     with atomic_dir(directory) as tmp:
         if model is not None:
-            model.save(tmp / "model.zip")
+            model.save(tmp / MODEL)
             if isinstance(model, OffPolicyAlgorithm):
                 model.save_replay_buffer(tmp / "replay.pkl")
         with (tmp / RNG).open("wb") as f:
@@ -126,7 +126,7 @@ def rewind_proposals(directory: Path) -> Path | None:
 def restore_model(directory: Path, model_cls, env):
     """The checkpoint's model (with its replay buffer, if off-policy) and the global RNG state it saw."""
     directory = Path(directory)
-    model = model_cls.load(directory / "model.zip", env=env, device="cpu")
+    model = model_cls.load(directory / MODEL, env=env, device="cpu")
     if (directory / "replay.pkl").exists():
         model.load_replay_buffer(directory / "replay.pkl")
     with (directory / RNG).open("rb") as f:

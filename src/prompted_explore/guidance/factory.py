@@ -17,6 +17,7 @@ from prompted_explore.guidance.proposer_conf import (
 from prompted_explore.guidance.proposers import BaseProposer, HeuristicProposer, LLMProposer, RandomProposer
 from prompted_explore.guidance.validator import Validator, ValidatorConfig
 from prompted_explore.project import CONF
+from prompted_explore.run_files import PROPOSALS
 
 
 def build_proposer(cfg, output_dir: str | Path | None = None, seed: int = 0, validator: Validator | None = None,
@@ -25,7 +26,7 @@ def build_proposer(cfg, output_dir: str | Path | None = None, seed: int = 0, val
     ``cache_path``: a proposal cache shared with other runs; None keeps one in ``output_dir``."""
     conf = proposer_conf(cfg)
     out = Path(output_dir) if output_dir else None
-    log_path = out / "proposals.jsonl" if out else None
+    log_path = out / PROPOSALS if out else None
     validator = validator or Validator(ValidatorConfig())
     if isinstance(conf, HeuristicProposerConf):
         return HeuristicProposer(validator=validator, log_path=log_path)

@@ -26,6 +26,7 @@ from prompted_explore.cpu_share import thread_share
 from prompted_explore.run.builders import build_env, build_mixer
 from prompted_explore.run.seeds import RunSeeds
 from prompted_explore.run_environment import TAG_PREFIX, as_tags, git_commit
+from prompted_explore.run_files import CHECKPOINT, CONFIG
 from prompted_explore.run_identity import VOLATILE, check_resume, config_hash, is_guided, resume_wanted, write_identity
 from prompted_explore.tracking.metric_buffer import BUFFER
 from prompted_explore.tracking.mlflow_store import (
@@ -61,7 +62,7 @@ class RunContext:
 
     @property
     def ckpt_dir(self) -> Path:
-        return self.out / "checkpoint"
+        return self.out / CHECKPOINT
 
     @property
     def total_steps(self) -> int:
@@ -100,14 +101,14 @@ class RunContext:
 
 
 def _resume_decision(cfg: DictConfig, out: Path) -> RunState | None:
-    state = read_checkpoint(out / "checkpoint")
+    state = read_checkpoint(out / CHECKPOINT)
     if not resume_wanted(cfg, out, state is not None):
         state = None
     elif state is None:
         raise FileNotFoundError(f"resume=true but there is no checkpoint in {out / 'checkpoint'}")
     if state is not None:
         check_resume(out, cfg)  # the checkpoint continues only under the config that wrote it
-        rewind_proposals(out / "checkpoint")  # the records after it are proposed again
+        rewind_proposals(out / CHECKPOINT)  # the records after it are proposed again
     else:
         write_identity(out, cfg)
         _set_aside_stale_records(out)
@@ -145,8 +146,8 @@ def _record_start(cfg: DictConfig, out: Path, tags: dict) -> None:
     resolved = OmegaConf.to_container(cfg, resolve=True)
     mlflow.log_params(flatten(resolved))
     mlflow.set_tags(tags)
-    (out / "config.yaml").write_text(OmegaConf.to_yaml(resolved))
-    mlflow.log_artifact(str(out / "config.yaml"))
+    (out / CONFIG).write_text(OmegaConf.to_yaml(resolved))
+    mlflow.log_artifact(str(out / CONFIG))
     overrides = out / ".hydra" / "overrides.yaml"  # the command line that made this run
     if overrides.exists():
         mlflow.log_artifact(str(overrides))
@@ -166,7 +167,7 @@ def _check_environment_on_resume(run_id: str, now: dict[str, str]) -> None:
 
 def _lost_message(cfg: DictConfig, out: Path, run_id: str, err: BaseException) -> str:
     """What a user needs when the server dropped: where the unsent metrics are, and the command."""
-    state = read_checkpoint(out / "checkpoint") if cfg.budget.checkpoint_every > 0 else None
+    state = read_checkpoint(out / CHECKPOINT) if cfg.budget.checkpoint_every > 0 else None
     why = masked_uri(str(err)).splitlines()[0] if str(err) else ""
     why = why if len(why) <= 240 else why[:240] + " ..."
     head = (f"MLflow tracking server {masked_uri(cfg.logger.tracking_uri)} stopped answering during run "
@@ -228,7 +229,7 @@ def open_run(cfg: DictConfig) -> Iterator[RunContext]:
             _record_start(cfg, out, {**tags, **runtime, **_embedded_threads(cfg)})
         else:
             _check_environment_on_resume(run.info.run_id, runtime)
-            replay_metrics(out / "checkpoint")
+            replay_metrics(out / CHECKPOINT)
         eval_env = build_env(cfg, training=False)
         mixer, proposer = build_mixer(cfg, out)
         ctx = RunContext(cfg, out, run.info.run_id, commit, eval_env, mixer, proposer, resumed)

@@ -14,6 +14,7 @@ from prompted_explore.run.builders import build_env
 from prompted_explore.run.context import RunContext
 from prompted_explore.run.phases import PhaseResult
 from prompted_explore.run.seeds import RunSeeds
+from prompted_explore.run_files import EPISODE_GIF, EVAL_HISTORY, FINAL_EVAL, MODEL, PROPOSAL_REASONS, PROPOSALS
 from prompted_explore.tracking.metric_buffer import BUFFER
 from prompted_explore.tracking.mlflow_store import import_mlflow
 
@@ -34,20 +35,20 @@ def final_metrics(ctx: RunContext, result: PhaseResult, summary: dict, episodes:
 
 def log_artifacts(ctx: RunContext, result: PhaseResult, rows: list[dict]) -> None:
     mlflow, out = import_mlflow(), ctx.out
-    with (out / "final_eval.csv").open("w", newline="") as f:
+    with (out / FINAL_EVAL).open("w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=sorted({k for r in rows for k in r}))
         w.writeheader()
         w.writerows(rows)
-    (out / "eval_history.json").write_text(json.dumps(result.history, indent=1))
+    (out / EVAL_HISTORY).write_text(json.dumps(result.history, indent=1))
     if ctx.mixer is not None and ctx.mixer.reasons:
-        (out / "proposal_reasons.json").write_text(json.dumps(dict(sorted(ctx.mixer.reasons.items())), indent=1))
-    for name in ("proposal_reasons.json", "final_eval.csv", "eval_history.json", "model.zip"):
+        (out / PROPOSAL_REASONS).write_text(json.dumps(dict(sorted(ctx.mixer.reasons.items())), indent=1))
+    for name in (PROPOSAL_REASONS, FINAL_EVAL, EVAL_HISTORY, MODEL):
         if (out / name).exists():
             mlflow.log_artifact(str(out / name))
     if ctx.proposer is not None:
         ctx.proposer.close()
-        if (out / "proposals.jsonl").exists():
-            mlflow.log_artifact(str(out / "proposals.jsonl"))
+        if (out / PROPOSALS).exists():
+            mlflow.log_artifact(str(out / PROPOSALS))
     if ctx.cfg.logger.gif:
         mlflow.log_artifact(str(record_gif(ctx, result)))
 
@@ -56,7 +57,7 @@ def record_gif(ctx: RunContext, result: PhaseResult) -> Path:
     """One high-occlusion episode of the final policy, rendered in the policy's own action frame and
     observation scaling."""
     env = build_env(ctx.cfg, training=False, render_mode="rgb_array")
-    path = ctx.out / "episode.gif"
+    path = ctx.out / EPISODE_GIF
     record_episode(env, result.policy, path, seed=RunSeeds.of(ctx.cfg.seed).gif, options={"occlusion": "high"})
     env.close()
     return path

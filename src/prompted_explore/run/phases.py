@@ -40,6 +40,8 @@ from prompted_explore.run.builders import (
 )
 from prompted_explore.run.context import RunContext
 from prompted_explore.run.seeds import RunSeeds
+from prompted_explore.run_files import LOW_LEVEL
+from prompted_explore.run_files import MODEL as RUN_MODEL
 from prompted_explore.tracking.metric_buffer import BUFFER
 from prompted_explore.tracking.mlflow_store import import_mlflow
 
@@ -84,7 +86,7 @@ class TrainSac:
         done = state.num_timesteps if state is not None else 0
         model.learn(total_timesteps=self.steps - done, callback=self._callbacks(ctx, cb, done),
                     reset_num_timesteps=state is None)
-        model.save(ctx.out / ("low_level.zip" if self.boundary else "model.zip"))
+        model.save(ctx.out / (LOW_LEVEL if self.boundary else RUN_MODEL))
         result = PhaseResult(model, deterministic(model), self.steps, dict(model.action_sources), list(cb.history))
         metrics = BUFFER.take()
         if self.boundary:
@@ -117,7 +119,7 @@ class ForkedSac:
 
     def run(self, ctx: RunContext, prev: PhaseResult | None) -> PhaseResult:
         snap_dir, donor = ctx.snapshot_dir(), self.snapshot.run_id
-        shutil.copyfile(snap_dir / MODEL, ctx.out / "low_level.zip")
+        shutil.copyfile(snap_dir / MODEL, ctx.out / LOW_LEVEL)
         if (snap_dir / PROPOSALS).exists():
             shutil.copyfile(snap_dir / PROPOSALS, ctx.out / PROPOSALS)
         import_mlflow().set_tag("low_level_forked_from", donor)
@@ -135,7 +137,7 @@ class FinishedSac:
 
 def _low_level_at(ctx: RunContext, state: RunState) -> PhaseResult:
     set_torch_threads(ctx.cfg)
-    low_level = SAC.load(ctx.out / "low_level.zip", device="cpu")
+    low_level = SAC.load(ctx.out / LOW_LEVEL, device="cpu")
     return PhaseResult(low_level, deterministic(low_level), state.low_steps, dict(state.sac_sources),
                        list(state.sac_history), state)
 
@@ -175,9 +177,9 @@ class TrainGate:
         gate.learn(total_timesteps=ctx.total_steps - offset - done, callback=self._callbacks(ctx, cb, env, prev),
                    reset_num_timesteps=done == 0)
         BUFFER.commit()
-        gate.save(ctx.out / "model.zip")
-        if (ctx.out / "low_level.zip").exists():
-            import_mlflow().log_artifact(str(ctx.out / "low_level.zip"))
+        gate.save(ctx.out / RUN_MODEL)
+        if (ctx.out / LOW_LEVEL).exists():
+            import_mlflow().log_artifact(str(ctx.out / LOW_LEVEL))
         sources = dict(prev.sources)
         for k, v in env.sources.items():
             sources[k] = sources.get(k, 0) + v
