@@ -24,26 +24,19 @@ import tempfile
 import time
 from pathlib import Path
 
-from hydra import compose, initialize_config_dir
 from omegaconf import open_dict
 
-from prompted_explore.config_schema import register
-
-CONF = Path(__file__).resolve().parents[1] / "conf"
+from prompted_explore.config_compose import compose_train, with_paths
 
 
 def cfg_for(setting: str, steps: int, seed: int):
-    register()
     over = {"off": ["guidance=off"], "off-sb3-update": ["guidance=off"],
             "off-world-v0": ["guidance=off", "env=push_grasp_world", "shaping=push_first_v0", "algo.ent_coef=auto"], "heuristic": ["proposer=heuristic"], "embedded": ["proposer=embedded"]}[setting]
-    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
-        cfg = compose("train", overrides=[*over, f"seed={seed}", "algo.learning_starts=200"])
+    cfg = compose_train([*over, f"seed={seed}", "algo.learning_starts=200"])
+    # a fresh folder and no proposal cache: no answers from an earlier invocation
+    with_paths(cfg, tempfile.mkdtemp(prefix=f"bench_train_{setting}_"))
     with open_dict(cfg):
         cfg.guidance.t_guide = 0 if setting.startswith("off") else 200 + steps
-        cfg.paths.root = str(CONF.parent)
-        # a fresh folder, so the proposal cache starts empty: no answers from an earlier invocation
-        cfg.paths.output_dir = tempfile.mkdtemp(prefix=f"bench_train_{setting}_")
-        cfg.paths.proposal_cache = None
     return cfg
 
 

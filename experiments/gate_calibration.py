@@ -35,18 +35,9 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def paper_config(seed: int, overrides: tuple[str, ...] = ()):
     """The config of a paper-scale gate run of this seed (its evaluation env and scene files)."""
-    from hydra import compose, initialize_config_dir
-    from hydra.core.global_hydra import GlobalHydra
+    from prompted_explore.config_compose import compose_train
 
-    from prompted_explore.config_schema import register
-
-    register()
-    GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-        cfg = compose("train", overrides=["experiment=llm_sac_ppo_gate", f"seed={seed}", "budget=paper",
-                                          f"paths.root={ROOT}", *overrides])
-    GlobalHydra.instance().clear()
-    return cfg
+    return compose_train(["experiment=llm_sac_ppo_gate", f"seed={seed}", "budget=paper", f"paths.root={ROOT}", *overrides])
 
 
 def grasp_rate(rows: pd.DataFrame) -> float:

@@ -14,13 +14,8 @@ import json
 import math
 from pathlib import Path
 
-from hydra import compose, initialize_config_dir
-from hydra.core.global_hydra import GlobalHydra
-from omegaconf import open_dict
+from prompted_explore.config_compose import compose_train, with_paths
 
-from prompted_explore.config_schema import register
-
-ROOT = Path(__file__).resolve().parents[1]
 FILE = Path(__file__).with_name("fingerprints.json")
 TINY = ["budget=quick", "budget.total_steps=240", "budget.eval_every=60", "budget.eval_episodes=2",
         "budget.final_eval_episodes=3", "budget.checkpoint_every=120", "algo.learning_starts=40", "algo.batch_size=32",
@@ -39,17 +34,7 @@ TIMING = ("perf/", "time/fps", "time/time_elapsed")  # wall-clock figures differ
 
 
 def _cfg(overrides: list[str], tmp: Path, name: str):
-    register()
-    GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-        cfg = compose("train", overrides=[*TINY, *overrides])
-    with open_dict(cfg):
-        cfg.paths.root = str(ROOT)
-        cfg.paths.output_dir = str(tmp / name)
-        cfg.paths.proposal_cache = str(tmp / "proposal_cache.sqlite")
-        cfg.paths.low_level_snapshots = None
-        cfg.logger.tracking_uri = f"sqlite:///{tmp}/mlflow.db"
-    return cfg
+    return with_paths(compose_train([*TINY, *overrides]), tmp / name, tmp / "proposal_cache.sqlite", f"sqlite:///{tmp}/mlflow.db")
 
 
 def _value(v: float) -> float | str:

@@ -145,7 +145,7 @@ def test_curves_and_steps_to_threshold_by_hand(fixture_store, tmp_path):
 def test_sustained_steps_to_threshold_and_area_by_hand():
     """A single lucky evaluation does not set the sustained crossing; the area is the mean success."""
     from prompted_explore.analysis.curves import area_under_curve, sustained_steps_to_threshold
-    from prompted_explore.analysis.reproduce import curve_columns
+    from prompted_explore.experiments.reproduce import curve_columns
 
     rows = [("lucky", s, v) for s, v in [(0, 0.0), (1000, 0.8), (2000, 0.5), (3000, 0.7), (4000, 0.7), (5000, 0.8)]]
     rows += [("never", s, v) for s, v in [(0, 0.0), (1000, 0.9), (2000, 0.4), (3000, 0.6)]]
@@ -173,8 +173,15 @@ def test_guidance_window_summary_by_hand(fixture_store, tmp_path):
     assert w.loc[0, "seeds"] == 2 and w.loc[0, "success_pct"] == pytest.approx(65.0) and w.loc[0, "reached"] == 1
     assert w.loc[500, "success_pct"] == pytest.approx(90.0) and w.loc[500, "reached"] == 3
     assert w.loc[1000, "steps_to_0.7"] == pytest.approx(1000.0) and w.loc[1000, "reached"] == 1
-    assert "| 1000 | 2 | 70.0 ± 254.1 | 1000 (1/2) |" in window_markdown(w.reset_index())
-    assert plot_guidance_window(w.reset_index(), tmp_path)["png"].stat().st_size > 1000
+    assert "| LLM | 1000 | 2 | 70.0 ± 254.1 | 1000 (1/2) |" in window_markdown(w.reset_index())
+    assert set(w["guide"]) == {"LLM"}
+    # two guides: the unguided runs are each guide's T_guide = 0, the guides' own runs stay apart
+    both = window_summary(runs, success_curves(fixture_store, runs), guides=("llm_sac_shaping", "heuristic_sac_shaping"))
+    zero = both[both["t_guide"] == 0].set_index("guide")
+    assert set(zero.index) == {"LLM", "heuristic"} and (zero["seeds"] == 2).all()
+    assert zero.loc["LLM", "success_pct"] == zero.loc["heuristic", "success_pct"] == pytest.approx(65.0)
+    assert set(both[both["guide"] == "LLM"]["t_guide"]) == {0, 500, 1000}
+    assert plot_guidance_window(both, tmp_path)["png"].stat().st_size > 1000
 
 
 def test_ablation_table_by_hand(fixture_store, tmp_path):
@@ -196,10 +203,10 @@ def test_ablation_table_by_hand(fixture_store, tmp_path):
 
 
 def test_reproduce_runs_only_what_is_missing(tmp_path, monkeypatch):
-    from prompted_explore.analysis import reproduce
+    from prompted_explore.experiments import reproduce
 
-    monkeypatch.setitem(reproduce.PROFILES, "tiny", {"budget": "quick", "seeds": [0], "t_guide": []})
-    monkeypatch.setattr(reproduce, "TABLE_I", {"sac_shaping": "SAC + reward shaping (no LLM)"})
+    monkeypatch.setitem(reproduce.PROFILES, "tiny", {"budget": "quick", "seeds": [0], "t_guide": [], "guides": [],
+                                                     "methods": ["sac_shaping"]})
     uri = f"sqlite:///{tmp_path}/mlflow.db"
     tiny = ["budget.total_steps=100", "budget.eval_every=50", "budget.eval_episodes=2", "budget.final_eval_episodes=2",
             "budget.checkpoint_every=0", "algo.learning_starts=50", "algo.batch_size=16", "logger.gif=false"]
@@ -225,17 +232,32 @@ def test_reproduce_runs_only_what_is_missing(tmp_path, monkeypatch):
 
 
 def test_reproduce_plans_every_part():
-    from prompted_explore.analysis.reproduce import PROFILES, planned_jobs
+    from prompted_explore.experiments.reproduce import PROFILES, planned_jobs
 
     jobs = planned_jobs(PROFILES["paper"], ["table", "ablation", "window"])
     assert len(jobs["table"]) == 15 and len(jobs["ablation"]) == 30
-    assert ("llm_sac_shaping", 4, ("guidance.t_guide=10000",)) in jobs["window"]
+    for guide in ("llm_sac_shaping", "heuristic_sac_shaping"):  # both guides over the sweep file's windows
+        assert {o for m, s, o in jobs["window"] if m == guide and s == 4} == {
+            (), *((f"guidance.t_guide={t}",) for t in (1000, 2500, 10000, 20000))}
     distinct = {j for js in jobs.values() for j in js}
-    assert len(distinct) == 15 + 4 * 5 + 3 * 5  # shared runs are planned once
+    assert len(distinct) == 15 + 4 * 5 + 2 * 4 * 5  # shared runs are planned once
+
+
+def test_the_grids_are_the_sweep_files():
+    """reproduce plans from conf/sweep/ (experiments.grids): Table I's methods are the table's rows, the window
+    study's seeds are Table I's, and its windows are the sweep file's without 0 and the default."""
+    from prompted_explore.analysis.table import TABLE_I
+    from prompted_explore.experiments.grids import paper_seeds, sweep_params, table_methods, window_t_guides
+
+    assert set(table_methods()) == set(TABLE_I)
+    window = sweep_params("t_guide_seeds")
+    assert [int(s) for s in window["seed"]] == paper_seeds() == [0, 1, 2, 3, 4]
+    assert window["guidance.t_guide"] == ["0", "1000", "2500", "5000", "10000", "20000"]
+    assert window_t_guides("paper") == [1000, 2500, 10000, 20000] and window_t_guides("quick") == [1000, 2500, 5000, 10000, 20000]
 
 
 def test_the_gate_is_launched_after_the_run_whose_llm_answers_it_reuses(monkeypatch):
-    from prompted_explore.analysis import reproduce
+    from prompted_explore.experiments import reproduce
 
     assert reproduce.launch_order(["llm_sac_ppo_gate", "sac_shaping"]) == ["llm_sac_ppo_gate", "sac_shaping"]
     commands = []
@@ -352,8 +374,8 @@ def test_fig3_draws_the_gate_from_its_fork_and_the_heuristic_policy_as_a_line(mo
 
 
 def test_reference_rows_join_table_one(tmp_path):
-    from prompted_explore.analysis import reproduce
     from prompted_explore.analysis.table import REFERENCE_POLICIES, TABLE_I, reference_runs
+    from prompted_explore.experiments import reproduce
 
     pd.DataFrame({"policy": ["heuristic"] * 3 + ["random"], "seed": [0, 1, 7, 0], "episodes": 236,
                   "final/success_rate": [0.8, 0.9, 0.1, 0.2], "final/avg_steps": [1.5, 1.7, 1.0, 5.0]}
@@ -371,7 +393,7 @@ def test_reference_rows_join_table_one(tmp_path):
 
 
 def test_the_gate_forks_where_its_low_level_phase_ends():
-    from prompted_explore.analysis.reproduce import gate_fork_steps
+    from prompted_explore.experiments.reproduce import gate_fork_steps
 
     runs = pd.DataFrame({"tags.method": ["llm_sac_ppo_gate", "sac_shaping"], "params.gate.low_level_fraction": ["0.7", None],
                          "params.budget.total_steps": ["30000", "30000"]})

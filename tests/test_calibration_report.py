@@ -2,18 +2,14 @@
 design order, per-seed success, push shares per level, steps to 0.5 / 0.7, failed runs left out;
 and every calibration variant composes with the levers it says it sets."""
 
-from pathlib import Path
-
 import pytest
-from hydra import compose, initialize_config_dir
-from hydra.core.global_hydra import GlobalHydra
 
 from prompted_explore.analysis.calibration import main, variant_rows
 from prompted_explore.analysis.curves import success_curves
 from prompted_explore.analysis.table import load_runs
-from prompted_explore.config_schema import register
+from prompted_explore.config_compose import compose_train
+from prompted_explore.project import CONF
 
-CONF = Path(__file__).resolve().parents[1] / "conf"
 VARIANTS = sorted(p.stem for p in (CONF / "calib").glob("*.yaml"))
 
 # variant -> seed -> (final success, pushes per level, grasps per level, eval history)
@@ -68,10 +64,7 @@ def test_calibration_rows_from_a_store(tmp_path):
 
 @pytest.mark.parametrize("variant", VARIANTS)
 def test_every_calibration_variant_composes_and_names_its_run(variant):
-    register()
-    GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
-        cfg = compose("train", overrides=[f"calib={variant}", "budget=calib"])
+    cfg = compose_train([f"calib={variant}", "budget=calib"])
     assert cfg.variant == variant and cfg.run_name.startswith(f"calib_{variant}__seed")
     assert cfg.env.action.frame in ("world", "target") and cfg.budget.name == "calib"
     assert cfg.algo.gamma in (0.9, 0.95)  # every variant says which discount it ran with

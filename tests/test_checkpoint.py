@@ -9,71 +9,78 @@ import pytest
 
 
 @pytest.fixture()
-def active_run(tmp_path):
-    import mlflow
+def recorder(tmp_path):
+    """A run recorder over a real SQLite store, checkpointing (so metrics wait for a commit point)."""
+    from mlflow import MlflowClient
 
-    from prompted_explore.tracking.metric_buffer import BUFFER
+    from prompted_explore.run.recorder import RunRecorder
+    from prompted_explore.tracking.metric_buffer import MetricBuffer
 
-    mlflow.set_tracking_uri(f"sqlite:///{tmp_path}/mlflow.db")
-    mlflow.set_experiment("checkpoint-test")
-    BUFFER.drop()
-    autocommit, BUFFER.autocommit = BUFFER.autocommit, False  # as in a run that checkpoints
-    with mlflow.start_run() as run:
-        yield run
-    BUFFER.drop()
-    BUFFER.autocommit = autocommit
-    mlflow.set_tracking_uri(None)
+    client = MlflowClient(tracking_uri=f"sqlite:///{tmp_path}/mlflow.db")
+    run_id = client.create_run(client.create_experiment("checkpoint-test")).info.run_id
+    return RunRecorder(tmp_path, client, run_id, MetricBuffer(client, run_id, autocommit=False))
 
 
-def _steps(run, key):
-    import mlflow
-
-    return sorted(m.step for m in mlflow.tracking.MlflowClient().get_metric_history(run.info.run_id, key))
+def _steps(rec, key):
+    return sorted(m.step for m in rec.client.get_metric_history(rec.run_id, key))
 
 
-def _checkpoint_with_interval(tmp_path, run, steps):
+def _checkpoint_with_interval(rec, steps):
+    """A checkpoint written with the interval's metrics in it, killed before they went to MLflow."""
     from prompted_explore.agents.checkpoint import write_checkpoint
     from prompted_explore.agents.run_state import RunState
-    from prompted_explore.tracking.metric_buffer import BUFFER
 
     for s in steps:
-        BUFFER.log({"eval/success_rate": s / 1000, "train/epsilon": 1 - s / 1000}, s)
-    metrics = BUFFER.take()
-    write_checkpoint(tmp_path / "checkpoint", RunState(run.info.run_id, num_timesteps=steps[-1], phase_timesteps=steps[-1]),
-                     None, metrics)
+        rec.log({"eval/success_rate": s / 1000, "train/epsilon": 1 - s / 1000}, s)
+    metrics = rec.take()
+    write_checkpoint(rec.ckpt_dir, RunState(rec.run_id, num_timesteps=steps[-1], phase_timesteps=steps[-1]), None, metrics)
     return metrics
 
 
-def test_a_kill_after_the_checkpoint_but_before_its_mlflow_write_is_repaired_on_resume(tmp_path, active_run):
-    from prompted_explore.agents.checkpoint import replay_metrics
-    from prompted_explore.tracking.metric_buffer import BUFFER
+def test_the_recorders_checkpoint_writes_the_metrics_only_after_the_checkpoint_is_on_disk(recorder, monkeypatch):
+    from prompted_explore.agents.run_state import RunState
+    from prompted_explore.run import recorder as recorder_module
 
-    first = _checkpoint_with_interval(tmp_path, active_run, [100, 200])
-    BUFFER.write(first)  # the first interval made it to MLflow
-    _checkpoint_with_interval(tmp_path, active_run, [300, 400])  # killed here: the second did not
-    assert _steps(active_run, "eval/success_rate") == [100, 200]
-    assert replay_metrics(tmp_path / "checkpoint") == 4
-    assert _steps(active_run, "eval/success_rate") == [100, 200, 300, 400]
-    assert _steps(active_run, "train/epsilon") == [100, 200, 300, 400]
-    assert replay_metrics(tmp_path / "checkpoint") == 0  # a second resume writes nothing twice
-    assert _steps(active_run, "eval/success_rate") == [100, 200, 300, 400]
+    recorder.log({"eval/success_rate": 0.5}, 100)
+    assert _steps(recorder, "eval/success_rate") == []  # buffered until the commit point
+    seen = []
+    write = recorder_module.write_checkpoint
+
+    def write_and_look(directory, state, model, metrics):
+        write(directory, state, model, metrics)
+        seen.append((list(metrics), _steps(recorder, "eval/success_rate")))
+
+    monkeypatch.setattr(recorder_module, "write_checkpoint", write_and_look)
+    recorder.checkpoint(RunState(recorder.run_id, num_timesteps=100, phase_timesteps=100), None)
+    assert seen == [([("eval/success_rate", 0.5, 100)], [])]  # in the checkpoint, not yet in MLflow
+    assert _steps(recorder, "eval/success_rate") == [100]  # then in MLflow
+    assert recorder.replay_checkpoint() == 0
 
 
-def test_a_kill_in_the_middle_of_the_mlflow_write_completes_only_the_missing_part(tmp_path, active_run):
-    from prompted_explore.agents.checkpoint import replay_metrics
-    from prompted_explore.tracking.metric_buffer import BUFFER
+def test_a_kill_after_the_checkpoint_but_before_its_mlflow_write_is_repaired_on_resume(recorder):
+    first = _checkpoint_with_interval(recorder, [100, 200])
+    recorder.write(first)  # the first interval made it to MLflow
+    _checkpoint_with_interval(recorder, [300, 400])  # killed here: the second did not
+    assert _steps(recorder, "eval/success_rate") == [100, 200]
+    assert recorder.replay_checkpoint() == 4
+    assert _steps(recorder, "eval/success_rate") == [100, 200, 300, 400]
+    assert _steps(recorder, "train/epsilon") == [100, 200, 300, 400]
+    assert recorder.replay_checkpoint() == 0  # a second resume writes nothing twice
+    assert _steps(recorder, "eval/success_rate") == [100, 200, 300, 400]
 
-    metrics = _checkpoint_with_interval(tmp_path, active_run, [100, 200, 300])
-    BUFFER.write(metrics[:3])  # one batch of several landed before the kill
-    assert replay_metrics(tmp_path / "checkpoint") == 3
+
+def test_a_kill_in_the_middle_of_the_mlflow_write_completes_only_the_missing_part(recorder):
+    metrics = _checkpoint_with_interval(recorder, [100, 200, 300])
+    recorder.write(metrics[:3])  # one batch of several landed before the kill
+    assert recorder.replay_checkpoint() == 3
     for key in ("eval/success_rate", "train/epsilon"):
-        assert _steps(active_run, key) == [100, 200, 300]
+        assert _steps(recorder, key) == [100, 200, 300]
 
 
-def test_a_kill_between_the_checkpoint_renames_resumes_from_the_previous_one(tmp_path, active_run):
+def test_a_kill_between_the_checkpoint_renames_resumes_from_the_previous_one(tmp_path, recorder):
     from prompted_explore.agents.checkpoint import read_checkpoint
 
-    _checkpoint_with_interval(tmp_path, active_run, [100])
+    _checkpoint_with_interval(recorder, [100])
     ckpt = tmp_path / "checkpoint"
     ckpt.rename(tmp_path / "checkpoint.old")  # write_checkpoint's first rename done, the second not
     state = read_checkpoint(ckpt)

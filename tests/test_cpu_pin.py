@@ -129,26 +129,20 @@ def test_the_environment_names_versions_cpu_and_code_paths(tmp_path):
 
 
 def test_a_resume_in_another_environment_is_logged_and_tagged(tmp_path, caplog):
-    import mlflow
+    from mlflow import MlflowClient
 
     from prompted_explore.run.context import _check_environment_on_resume
+    from prompted_explore.run.recorder import RunRecorder
+    from prompted_explore.tracking.metric_buffer import MetricBuffer
 
-    before = mlflow.get_tracking_uri()
-    mlflow.set_tracking_uri(f"sqlite:///{tmp_path}/mlflow.db")
-    try:
-        tags = _resume_tags(mlflow, _check_environment_on_resume, caplog)
-    finally:
-        mlflow.set_tracking_uri(before)
+    client = MlflowClient(tracking_uri=f"sqlite:///{tmp_path}/mlflow.db")
+    run_id = client.create_run(client.create_experiment("resume-environment")).info.run_id
+    rec = RunRecorder(tmp_path, client, run_id, MetricBuffer(client, run_id, autocommit=True))
+    rec.set_tags({"runtime.cpu_pin": "avx2", "runtime.version.torch": "2.13.0+cpu"})
+    with caplog.at_level("WARNING"):
+        _check_environment_on_resume(rec, {"runtime.cpu_pin": "strict", "runtime.version.torch": "2.13.0+cpu"})
+    _check_environment_on_resume(rec, {"runtime.cpu_pin": "avx2"})  # unchanged: nothing added
+    tags = client.get_run(run_id).data.tags
     assert tags["runtime.cpu_pin"] == "avx2"  # the first segment's environment stays
     assert tags["runtime_resumed.cpu_pin"] == "strict" and "runtime_resumed.version.torch" not in tags
     assert "cpu_pin: avx2 -> strict" in caplog.text
-
-
-def _resume_tags(mlflow, check, caplog) -> dict:
-    exp = mlflow.tracking.MlflowClient().create_experiment("resume-environment")  # (not an earlier test's)
-    with mlflow.start_run(experiment_id=exp) as run:
-        mlflow.set_tags({"runtime.cpu_pin": "avx2", "runtime.version.torch": "2.13.0+cpu"})
-        with caplog.at_level("WARNING"):
-            check(run.info.run_id, {"runtime.cpu_pin": "strict", "runtime.version.torch": "2.13.0+cpu"})
-        check(run.info.run_id, {"runtime.cpu_pin": "avx2"})  # unchanged: nothing added
-    return mlflow.tracking.MlflowClient().get_run(run.info.run_id).data.tags

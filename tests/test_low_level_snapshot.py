@@ -1,36 +1,25 @@
 """The PPO gate's SAC phase shared with llm_sac_shaping of the same seed: the key that decides when
 two runs share it, and a forked gate run equal to an unforked one, metric for metric."""
 
-from pathlib import Path
 
 import pytest
-from hydra import compose, initialize_config_dir
-from hydra.core.global_hydra import GlobalHydra
 from omegaconf import open_dict
 
 from prompted_explore.agents.low_level_snapshot import sac_phase_key
 from prompted_explore.agents.run_state import RunState
-from prompted_explore.config_schema import register
+from prompted_explore.config_compose import compose_train, with_paths
 from prompted_explore.run_identity import VOLATILE
 
-CONF = Path(__file__).resolve().parents[1] / "conf"
 TINY = ["budget=quick", "budget.total_steps=240", "budget.eval_every=60", "budget.eval_episodes=2",
         "budget.final_eval_episodes=3", "budget.checkpoint_every=120", "algo.learning_starts=40", "algo.batch_size=32",
         "guidance.t_guide=40", "logger.log_every=20", "logger.progress_bar=false", "logger.gif=false"]
 
 
 def _cfg(overrides, tmp_path=None, run="run", snapshots=True):
-    register()
-    GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
-        cfg = compose("train", overrides=overrides)
+    cfg = compose_train(overrides)
     if tmp_path is not None:
-        with open_dict(cfg):
-            cfg.paths.root = str(Path(__file__).resolve().parents[1])
-            cfg.paths.output_dir = str(tmp_path / run)
-            cfg.paths.proposal_cache = str(tmp_path / "proposal_cache.sqlite")
-            cfg.paths.low_level_snapshots = str(tmp_path / "snapshots") if snapshots else None
-            cfg.logger.tracking_uri = f"sqlite:///{tmp_path}/mlflow.db"
+        with_paths(cfg, tmp_path / run, tmp_path / "proposal_cache.sqlite", f"sqlite:///{tmp_path}/mlflow.db",
+                   tmp_path / "snapshots" if snapshots else None)
     return cfg
 
 

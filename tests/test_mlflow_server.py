@@ -19,6 +19,8 @@ import yaml
 
 from servers import free_port, restartable_mlflow_server
 
+ROOT = Path(__file__).resolve().parents[1]
+
 # the _smoke budget of test_train.py, with checkpoints (metrics reach the server at each one) and two
 # evaluations per run, so the dashboard has a line to draw
 T_GUIDE = 150
@@ -92,7 +94,8 @@ def test_a_sweep_logged_to_a_tracking_server_sends_its_metrics_and_artifacts_thr
 
 
 def test_the_table_builder_and_reproduce_read_the_tracking_server(served, tmp_path, capsys):
-    from prompted_explore.analysis import reproduce, table
+    from prompted_explore.analysis import table
+    from prompted_explore.experiments import reproduce
 
     finals = [100 * c.data.metrics["final/success_rate"] for c in served["children"]]
     runs = table.load_runs(served["uri"])
@@ -150,6 +153,21 @@ def test_the_dashboard_lists_the_sweep_under_its_parent_and_compares_eval_succes
         assert step == "(step=240)" and float(value) == pytest.approx(child.data.metrics["eval/success_rate"])
 
 
+def test_the_screenshot_script_picks_runs_by_a_filter_when_they_are_no_sweeps_children(served):
+    """experiments/dashboard_screenshot.py --filter: runs made one by one (the paper-scale runs of a queue) have
+    no sweep parent; the filter finds the FINISHED ones that logged the metric."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("dashboard_screenshot", ROOT / "experiments" / "dashboard_screenshot.py")
+    shot = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(shot)
+    exp_id, runs = shot.filtered_runs(served["uri"], served["exp"].name, "eval/success_rate",
+                                      "tags.method = 'heuristic_sac_shaping'")
+    assert exp_id == served["exp"].experiment_id and set(runs) == {c.info.run_id for c in served["children"]}
+    with pytest.raises(SystemExit, match="no FINISHED run matches"):
+        shot.filtered_runs(served["uri"], served["exp"].name, "eval/success_rate", "tags.method = 'nobody'")
+
+
 def _silent_server() -> socket.socket:
     """A socket that accepts connections (the kernel's backlog) and never answers."""
     sock = socket.socket()
@@ -203,7 +221,7 @@ def test_a_server_dropping_mid_run_fails_the_run_and_resume_writes_every_metric_
     """The server is SIGKILLed once it holds the first interval. The run fails at its next MLflow write,
     after that interval's write-ahead checkpoint, naming the server and resume=true. The server comes
     back on the same port and database; resume=true completes the same MLflow run with every eval step
-    once: the missing interval from the checkpoint (replay_metrics), the rest regenerated."""
+    once: the missing interval from the checkpoint (RunRecorder.replay_checkpoint), the rest regenerated."""
     import mlflow
 
     from prompted_explore.agents.checkpoint import METRICS, read_checkpoint

@@ -69,6 +69,15 @@ def test_compare_refuses_duplicate_seeds_and_too_few_pairs():
         stats.compare(lone, "a", "b", "final success", censor_at=30000)
 
 
+def test_a_missing_final_success_is_refused_naming_the_seed():
+    """A NaN final success is a broken row (a FINISHED run always has one), not a value to average or censor."""
+    runs = _runs([("a", 0, 0.8, 1, 0.5), ("a", 1, np.nan, 1, 0.5), ("b", 0, 0.6, 1, 0.5), ("b", 1, 0.6, 1, 0.5)])
+    with pytest.raises(ValueError, match=r"a: metrics.final/success_rate is missing .* seeds \[1\]"):
+        stats.compare(runs, "a", "b", "final success", censor_at=30000)
+    with pytest.raises(ValueError, match="no column 'curve/auc'"):
+        stats.compare(runs.drop(columns="curve/auc"), "a", "b", "area under the eval curve", censor_at=30000)
+
+
 def test_cli_writes_the_table(tmp_path):
     rows = [(m, s, v + 0.01 * s, 5000 + 1000 * s, 0.6) for m, v in (("a", 0.8), ("b", 0.7)) for s in range(3)]
     _runs(rows).to_csv(tmp_path / "runs.csv", index=False)

@@ -58,17 +58,10 @@ def test_the_default_store_is_named_once_and_the_analysis_reads_it(tmp_path):
     default and `make mlflow-ui` read it instead of repeating it."""
     from pathlib import Path
 
-    from hydra import compose, initialize_config_dir
-    from hydra.core.global_hydra import GlobalHydra
-
-    from prompted_explore.config_schema import register
+    from prompted_explore.config_compose import compose_train
     from prompted_explore.tracking.mlflow_store import PROJECT_ROOT, configured_tracking_uri
 
-    register()
-    GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(PROJECT_ROOT / "conf"), version_base="1.3"):
-        cfg = compose("train", overrides=[f"paths.root={tmp_path}"])
-    GlobalHydra.instance().clear()
+    cfg = compose_train([f"paths.root={tmp_path}"])
     assert configured_tracking_uri(tmp_path) == cfg.logger.tracking_uri == f"sqlite:///{tmp_path}/outputs/mlflow.db"
     assert configured_tracking_uri() == f"sqlite:///{PROJECT_ROOT}/outputs/mlflow.db"
     assert Path(PROJECT_ROOT / "conf" / "logger" / "mlflow.yaml").exists()

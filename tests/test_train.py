@@ -5,29 +5,19 @@ import json
 from pathlib import Path
 
 import pytest
-from hydra import compose, initialize_config_dir
-from hydra.core.global_hydra import GlobalHydra
-from omegaconf import OmegaConf, open_dict
+from omegaconf import OmegaConf
 
-from prompted_explore.config_schema import register
+from prompted_explore.config_compose import compose_train, with_paths
+from prompted_explore.project import CONF
 
-CONF = Path(__file__).resolve().parents[1] / "conf"
 EXPERIMENTS = sorted(p.stem for p in (CONF / "experiment").glob("*.yaml"))
 
 
 def _compose(overrides, tmp_path=None):
-    register()
-    GlobalHydra.instance().clear()
-    with initialize_config_dir(config_dir=str(CONF), version_base="1.3"):
-        cfg = compose("train", overrides=overrides, return_hydra_config=tmp_path is not None)
+    cfg = compose_train(overrides, hydra_config=tmp_path is not None)
     if tmp_path is not None:
-        with open_dict(cfg):
-            cfg.paths.root = str(Path(__file__).resolve().parents[1])
-            cfg.paths.output_dir = str(tmp_path / "run")
-            cfg.paths.proposal_cache = str(tmp_path / "proposal_cache.sqlite")
-            cfg.paths.low_level_snapshots = str(tmp_path / "snapshots")
-            cfg.logger.tracking_uri = f"sqlite:///{tmp_path}/mlflow.db"
-            del cfg["hydra"]
+        with_paths(cfg, tmp_path / "run", tmp_path / "proposal_cache.sqlite", f"sqlite:///{tmp_path}/mlflow.db",
+                   tmp_path / "snapshots")
     return cfg
 
 
@@ -90,6 +80,8 @@ def test_smoke_run_writes_the_named_metrics(tmp_path, experiment):
         assert name in data.metrics, name
     assert any(k.startswith("losses/") for k in data.metrics)
     assert data.params["method"] == experiment
+    assert client.get_run(res["run_id"]).info.status == "FINISHED"
+    assert {"mlflow.user", "mlflow.source.name", "config_hash", "git_commit"} <= set(data.tags)  # as start_run gave them
     arts = {a.path for a in client.list_artifacts(res["run_id"])}
     assert {"config.yaml", "final_eval.csv", "model.zip"} <= arts
     if experiment != "sac_sparse":
@@ -313,6 +305,8 @@ def _kill_and_resume(tmp_path, overrides, killed_when, total, resume="true"):
     assert len(runs) == 1  # the same MLflow run was continued
     run = runs[0]
     assert run.info.status == "FINISHED" and "final/success_rate" in run.data.metrics
+    # the end of the output tells a newcomer where to look: the folder and the MLflow run's page
+    assert f"run folder:  {tmp_path / 'run'}" in done.stderr and f"/runs/{run.info.run_id}" in done.stderr
     for key in ("eval/success_rate", "train/epsilon", "perf/steps_per_s"):
         steps = [m.step for m in client.get_metric_history(run.info.run_id, key)]
         assert len(steps) == len(set(steps)), (key, steps)  # nothing logged twice

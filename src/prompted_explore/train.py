@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import json
 import logging
+import sys
 import traceback
 from pathlib import Path
 
@@ -53,6 +54,7 @@ def train(cfg: DictConfig) -> dict:
             result = phase.run(ctx, result)
         summary = finish(ctx, result)
     print(json.dumps(summary))
+    print(ctx.recorder.where_to_look(cfg.logger.tracking_uri), file=sys.stderr)  # where a newcomer looks next
     return summary
 
 

@@ -1,6 +1,6 @@
 """Training callback: progress bar, rolling training success, guidance counters, periodic
-deterministic evaluation and time-to-success — all logged to MLflow in batched, asynchronous calls
-under the fixed metric names the analysis reads."""
+deterministic evaluation and time-to-success — all handed to the run's metric log (the run recorder's,
+which batches them into MLflow at checkpoints) under the fixed metric names the analysis reads."""
 
 from __future__ import annotations
 
@@ -12,7 +12,7 @@ import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
 
 from prompted_explore.evaluation.evaluator import evaluate_policy, metrics_from_summary
-from prompted_explore.tracking.metric_buffer import BUFFER
+from prompted_explore.tracking.sb3_writer import MetricLog
 
 
 @dataclass(frozen=True)
@@ -43,10 +43,11 @@ class Monitoring:
 
 
 class TrainingCallback(BaseCallback):
-    def __init__(self, eval_env, monitoring: Monitoring, make_policy=None, step_offset: int = 0,
+    def __init__(self, eval_env, monitoring: Monitoring, log: MetricLog, make_policy=None, step_offset: int = 0,
                  reached: dict | None = None) -> None:
         super().__init__()
         m = monitoring
+        self.log = log  # (metrics, env step) -> None: the run recorder's
         self.make_policy = make_policy  # () -> policy(obs, info); default: the model, deterministic
         self.step_offset = step_offset  # env steps already spent by an earlier phase (the gate's low level)
         self.eval_env = eval_env
@@ -119,7 +120,7 @@ class TrainingCallback(BaseCallback):
                     metrics["perf/proposal_s_per_call"] = float(mixer.proposal_seconds) / asked
             if self.recent:
                 metrics["train/success_rate"] = float(np.mean(self.recent))
-            BUFFER.log(metrics, n)
+            self.log(metrics, n)
             self._last_log = (n, now)
             if self._bar is not None:
                 self._bar.set_postfix(sps=f"{metrics['perf/steps_per_s']:.1f}", eps=f"{metrics['train/epsilon']:.2f}",
@@ -128,7 +129,7 @@ class TrainingCallback(BaseCallback):
             self._bar.update(1)
         if self.monitoring.evaluates_at(n):
             metrics = self.evaluate(self.eval_episodes)
-            BUFFER.log(metrics, n)
+            self.log(metrics, n)
             self.history.append({"step": n, **metrics})
         return True
 

@@ -1,7 +1,8 @@
 """Checkpoints of a run: the model (and the replay buffer for SAC), the global RNG state, the typed run
 state (``agents.run_state.RunState``: counters, callback and mixer state, MLflow run id) and the
-interval's metrics, written atomically every N env steps; the metrics go to MLflow only after the
-checkpoint that carries them is on disk (see tracking.metric_buffer)."""
+interval's metrics, written atomically every N env steps. This module is the checkpoint's format; the
+protocol around it (the metrics go to MLflow only after the checkpoint that carries them is on disk,
+tracking.metric_buffer) is the run recorder's (run.recorder)."""
 
 from __future__ import annotations
 
@@ -19,7 +20,6 @@ from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
 from prompted_explore.agents.run_state import RunState, atomic_dir, recover_dir
 from prompted_explore.run_files import MODEL, PROPOSALS
-from prompted_explore.tracking.metric_buffer import BUFFER
 
 STATE = "state.json"
 METRICS = "metrics.json"  # the interval's metrics, replayed on resume if MLflow lacks them
@@ -40,25 +40,25 @@ def set_rng_state(state: dict) -> None:
 
 
 class CheckpointCallback(BaseCallback):
-    """Every ``every`` env steps of the method: write a checkpoint, then commit the buffered metrics.
+    """Every ``every`` env steps of the method: ``save(state, model)`` (the run recorder's checkpoint, which
+    writes it and then commits the interval's metrics).
 
     ``state_at(phase_steps)`` is the phase's run state after that many of its own steps; ``step_offset``
     the env steps an earlier phase already spent (the gate's SAC low level), so the interval counts
     the method's env steps.
     """
 
-    def __init__(self, directory: Path, every: int, state_at: Callable[[int], RunState], step_offset: int = 0) -> None:
+    def __init__(self, save: Callable[[RunState, object], None], every: int, state_at: Callable[[int], RunState],
+                 step_offset: int = 0) -> None:
         super().__init__()
-        self.dir = Path(directory)
+        self.save = save
         self.every = every
         self.state_at = state_at
         self.step_offset = step_offset
 
     def _on_step(self) -> bool:
         if self.every > 0 and (self.step_offset + self.num_timesteps) % self.every == 0:
-            metrics = BUFFER.take()
-            write_checkpoint(self.dir, self.state_at(self.num_timesteps), self.model, metrics)
-            BUFFER.write(metrics)  # only now; a kill in between is repaired on resume (replay_metrics)
+            self.save(self.state_at(self.num_timesteps), self.model)
         return True
 
 
@@ -96,13 +96,11 @@ def read_checkpoint(directory: Path) -> RunState | None:
     return state
 
 
-def replay_metrics(directory: Path) -> int:
-    """On resume, in the continued MLflow run: write the checkpoint's interval metrics that MLflow
-    lacks (the run was killed between the checkpoint and its MLflow write); returns how many."""
+def checkpoint_metrics(directory: Path) -> list[tuple[str, float, int]]:
+    """The (key, value, step) triples the checkpoint carries: the interval before it, replayed on resume
+    where MLflow lacks them (the run was killed between the checkpoint and its MLflow write)."""
     path = Path(directory) / METRICS
-    if not path.exists():
-        return 0
-    return BUFFER.write_missing([tuple(m) for m in json.loads(path.read_text())])
+    return [tuple(m) for m in json.loads(path.read_text())] if path.exists() else []
 
 
 def rewind_proposals(directory: Path) -> Path | None:

@@ -148,61 +148,77 @@ def plot_time_to_success(curves: pd.DataFrame, out: Path, threshold: float = 0.7
     return _save(fig, Path(out), stem)
 
 
+GUIDE_LABELS = {"llm_sac_shaping": "LLM", "heuristic_sac_shaping": "heuristic", "random_sac_shaping": "random"}
+
+
 def window_summary(runs: pd.DataFrame, curves: pd.DataFrame, threshold: float = 0.7,
-                   methods: tuple[str, ...] = ("llm_sac_shaping", "sac_shaping")) -> pd.DataFrame:
-    """Per T_guide (SAC + shaping without guidance is T_guide = 0): final success and time-to-threshold."""
-    runs = runs[runs["tags.method"].isin(methods)].copy()
-    runs["t_guide"] = [_t_guide(r) for _, r in runs.iterrows()]
-    reach = steps_to_threshold(curves[curves["run_id"].isin(runs["run_id"])], threshold).set_index("run_id")
+                   guides: tuple[str, ...] = ("llm_sac_shaping",), unguided: str = "sac_shaping") -> pd.DataFrame:
+    """Per guide and T_guide (the unguided SAC + shaping runs are every guide's T_guide = 0): final success,
+    the first step at ``threshold`` and the sustained one (three evaluations averaging it), and the AUC."""
+    runs = runs[runs["tags.method"].isin([*guides, unguided])].copy()
+    runs["t_guide"] = [0 if r["tags.method"] == unguided else _t_guide(r) for _, r in runs.iterrows()]
+    mine = curves[curves["run_id"].isin(runs["run_id"])]
+    first = steps_to_threshold(mine, threshold).set_index("run_id")["steps"]
+    sustained = sustained_steps_to_threshold(mine, threshold).set_index("run_id")["steps"]
+    auc = area_under_curve(mine).set_index("run_id")["auc"]
+    key = f"steps_to_{threshold:g}"
     rows = []
-    for t, g in runs.groupby("t_guide"):
-        s, sh, n = mean_ci((g["metrics.final/success_rate"] * 100).tolist())
-        steps = reach.reindex(g["run_id"])["steps"]
-        reached = steps.dropna()
-        tm, th, _ = mean_ci(reached.tolist())
-        rows.append({"t_guide": int(t), "seeds": n, "success_pct": s, "success_ci95": sh,
-                     f"steps_to_{threshold:g}": tm, f"steps_to_{threshold:g}_ci95": th,
-                     "reached": int(len(reached))})
-    cols = ["t_guide", "seeds", "success_pct", "success_ci95", f"steps_to_{threshold:g}",
-            f"steps_to_{threshold:g}_ci95", "reached"]
-    return pd.DataFrame(rows, columns=cols).sort_values("t_guide").reset_index(drop=True)
+    for guide in guides:
+        of_guide = runs[runs["tags.method"].isin([guide, unguided])]
+        for t, g in of_guide.groupby("t_guide"):
+            s, sh, n = mean_ci((g["metrics.final/success_rate"] * 100).tolist())
+            reached, held = first.reindex(g["run_id"]).dropna(), sustained.reindex(g["run_id"]).dropna()
+            tm, th, _ = mean_ci(reached.tolist())
+            hm, hh, _ = mean_ci(held.tolist())
+            am, ah, _ = mean_ci(auc.reindex(g["run_id"]).dropna().tolist())
+            rows.append({"guide": GUIDE_LABELS.get(guide, guide), "t_guide": int(t), "seeds": n, "success_pct": s,
+                         "success_ci95": sh, key: tm, f"{key}_ci95": th, "reached": int(len(reached)),
+                         f"sustained_{key}": hm, f"sustained_{key}_ci95": hh, "sustained_reached": int(len(held)),
+                         "auc": am, "auc_ci95": ah})
+    cols = ["guide", "t_guide", "seeds", "success_pct", "success_ci95", key, f"{key}_ci95", "reached",
+            f"sustained_{key}", f"sustained_{key}_ci95", "sustained_reached", "auc", "auc_ci95"]
+    return pd.DataFrame(rows, columns=cols).sort_values(["guide", "t_guide"]).reset_index(drop=True)
 
 
 def window_markdown(summary: pd.DataFrame, threshold: float = 0.7) -> str:
     key = f"steps_to_{threshold:g}"
-    lines = [f"| T_guide | seeds | final success % (mean ± 95 % CI) | steps to {threshold:g} (runs reaching it) |",
-             "|---|---|---|---|"]
+    lines = [f"| guide | T_guide | seeds | final success % (mean ± 95 % CI) | steps to {threshold:g}, first (runs "
+             f"reaching it) | steps to {threshold:g}, sustained (runs) | AUC |", "|---|---|---|---|---|---|---|"]
     for _, r in summary.iterrows():
-        to = "never" if math.isnan(r[key]) else _pm(r[key], r[key + "_ci95"], 0)
         n = int(r["seeds"])
-        lines.append(f"| {int(r['t_guide'])} | {n} | {_pm(r['success_pct'], r['success_ci95'])} | "
-                     f"{to} ({int(r['reached'])}/{n}) |")
+        first = "never" if math.isnan(r[key]) else _pm(r[key], r[key + "_ci95"], 0)
+        held = "never" if math.isnan(r["sustained_" + key]) else _pm(r["sustained_" + key], r[f"sustained_{key}_ci95"], 0)
+        auc = "–" if math.isnan(r["auc"]) else _pm(r["auc"], r["auc_ci95"], 3)
+        lines.append(f"| {r['guide']} | {int(r['t_guide'])} | {n} | {_pm(r['success_pct'], r['success_ci95'])} | "
+                     f"{first} ({int(r['reached'])}/{n}) | {held} ({int(r['sustained_reached'])}/{n}) | {auc} |")
     return "\n".join(lines)
 
 
 def plot_guidance_window(summary: pd.DataFrame, out: Path, threshold: float = 0.7,
                          title: str | None = None) -> dict[str, Path]:
-    """Final success (left) and steps to the threshold (right, runs that reached it) against T_guide."""
+    """Per guide, against T_guide: final success (left) and the sustained steps to the threshold (right,
+    runs that held it; k/n annotated)."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, (a, b) = plt.subplots(1, 2, figsize=(8.0, 3.4))
-    x = summary["t_guide"].to_numpy()
-    a.errorbar(x, summary["success_pct"], yerr=summary["success_ci95"].fillna(0), marker="o", capsize=3)
-    a.set_xlabel("T_guide (env steps)")
+    fig, (a, b) = plt.subplots(1, 2, figsize=(8.6, 3.6))
+    key = f"sustained_steps_to_{threshold:g}"
+    for guide, g in summary.groupby("guide", sort=False):
+        x = g["t_guide"].to_numpy()
+        a.errorbar(x, g["success_pct"], yerr=g["success_ci95"].fillna(0), marker="o", capsize=3, label=guide)
+        b.errorbar(x, g[key], yerr=g[f"{key}_ci95"].fillna(0), marker="o", capsize=3, label=guide)
+        for xi, yi, k, n in zip(x, g[key], g["sustained_reached"], g["seeds"]):
+            b.annotate(f"{k}/{n}", (xi, 0 if np.isnan(yi) else yi), textcoords="offset points", xytext=(4, 4), fontsize=7)
     a.set_ylabel("final success % (mean, 95 % CI)")
     a.set_ylim(-2, 102)
-    key = f"steps_to_{threshold:g}"
-    b.errorbar(x, summary[key], yerr=summary[f"{key}_ci95"].fillna(0), marker="o", capsize=3)
-    for xi, yi, k, n in zip(x, summary[key], summary["reached"], summary["seeds"]):
-        b.annotate(f"{k}/{n}", (xi, 0 if np.isnan(yi) else yi), textcoords="offset points", xytext=(4, 4), fontsize=8)
-    b.set_xlabel("T_guide (env steps)")
-    b.set_ylabel(f"steps to {threshold:g} success (runs reaching it)")
+    b.set_ylabel(f"sustained steps to {threshold:g} (runs holding it)")
     for ax in (a, b):
+        ax.set_xlabel("T_guide (env steps)")
         ax.grid(alpha=0.3)
-    fig.suptitle(title or "Guidance window (T_guide = 0: SAC + shaping, no LLM)", fontsize=10)
+        ax.legend(fontsize=8, loc="best")
+    fig.suptitle(title or "Guidance window (T_guide = 0: SAC + shaping, no guide)", fontsize=10)
     fig.tight_layout()
     return _save(fig, Path(out), "guidance_window")
 

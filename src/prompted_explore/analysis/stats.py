@@ -111,9 +111,14 @@ def by_seed(runs: pd.DataFrame, method: str, column: str, censor_at: float | Non
     seeds = rows["tags.seed"].astype(int)
     if seeds.duplicated().any():
         raise ValueError(f"{method}: seeds {sorted(seeds[seeds.duplicated()].tolist())} appear twice")
-    values = pd.Series(rows[column].to_numpy(dtype=float), index=seeds.to_numpy())
+    if column not in rows:
+        raise ValueError(f"{method}: the runs have no column {column!r} (runs.csv of make reproduce-table carries it)")
+    values = pd.Series(pd.to_numeric(rows[column], errors="coerce").to_numpy(dtype=float), index=seeds.to_numpy())
     if censor_at is not None:
-        values = values.fillna(censor_at)
+        values = values.fillna(censor_at)  # never reached: censored at the budget
+    elif values.isna().any():  # a final success is never missing in a FINISHED run: a broken row, not a result
+        raise ValueError(f"{method}: {column} is missing or not a number for seeds {sorted(values.index[values.isna()].tolist())}; "
+                         "fix or drop those rows (a run that did not finish has no final evaluation)")
     return values.sort_index()
 
 

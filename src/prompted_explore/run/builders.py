@@ -22,7 +22,7 @@ from prompted_explore.run.seeds import RunSeeds
 from prompted_explore.run_identity import is_guided
 from prompted_explore.shaping import PushFirstConfig, PushFirstShaping
 from prompted_explore.tracking.mlflow_store import import_mlflow
-from prompted_explore.tracking.sb3_writer import MLflowOutputFormat
+from prompted_explore.tracking.sb3_writer import MetricLog, MLflowOutputFormat
 
 
 def build_env(cfg: DictConfig, training: bool, render_mode: str | None = None):
@@ -86,12 +86,14 @@ def sb3_kwargs(algo_cls, conf, **fixed) -> dict:
     return {**kwargs, "policy_kwargs": {"net_arch": list(conf["net_arch"])}, **fixed}
 
 
-def build_model(cfg: DictConfig, env, mixer) -> GuidedSAC:
-    """SB3's SAC with the mixer in its collection; every hyperparameter from ``algo``, passed through."""
+def build_model(cfg: DictConfig, env, mixer, log: MetricLog | None = None) -> GuidedSAC:
+    """SB3's SAC with the mixer in its collection; every hyperparameter from ``algo``, passed through.
+    ``log`` (a run recorder's) receives SB3's records; without it they go nowhere (the benchmarks)."""
     set_torch_threads(cfg)
     model = GuidedSAC("MlpPolicy", env, mixer=mixer, **sb3_kwargs(SAC, cfg.algo, seed=RunSeeds.of(cfg.seed).learner,
                                                                   device="cpu", verbose=0))
-    attach_mlflow_logger(model)
+    if log is not None:
+        attach_metric_log(model, log)
     return model
 
 
@@ -103,18 +105,19 @@ def _number_or_auto(value: str) -> str | float:
     return value if str(value) == "auto" else float(value)
 
 
-def load_low_level(ref: str | Path) -> SAC:
-    """A SAC low-level controller from a path or an MLflow artifact URI (runs:/<id>/model.zip)."""
+def load_low_level(ref: str | Path, tracking_uri: str | None) -> SAC:
+    """A SAC low-level controller from a path or an MLflow artifact URI (runs:/<id>/model.zip) of the
+    store at ``tracking_uri``."""
     ref = str(ref)
     if ref.startswith("runs:/"):
-        ref = import_mlflow().artifacts.download_artifacts(ref)
+        ref = import_mlflow().artifacts.download_artifacts(ref, tracking_uri=tracking_uri)
     if not Path(ref).exists():
         raise FileNotFoundError(f"gate.low_level: no model at {ref}")
     return SAC.load(ref, device="cpu")
 
 
-def attach_mlflow_logger(model, step_offset: int = 0) -> None:
-    """SB3's logger (losses/*, train/*) goes to MLflow; a loaded model needs it set again. SB3 logs at
-    the model's own timestep: ``step_offset`` makes the gate's PPO log at the method's env steps."""
-    model.set_logger(Logger(folder=None, output_formats=[MLflowOutputFormat(step_offset)]))
+def attach_metric_log(model, log: MetricLog, step_offset: int = 0) -> None:
+    """SB3's logger (losses/*, train/*) goes to the run's metric log; a loaded model needs it set again. SB3
+    logs at the model's own timestep: ``step_offset`` makes the gate's PPO log at the method's env steps."""
+    model.set_logger(Logger(folder=None, output_formats=[MLflowOutputFormat(log, step_offset)]))
 

@@ -15,30 +15,21 @@ from contextlib import contextmanager
 from dataclasses import dataclass, field
 from pathlib import Path
 
-from omegaconf import DictConfig, OmegaConf
+from omegaconf import DictConfig
 
 from prompted_explore import cpu_pin
 from prompted_explore.agents.callbacks import Monitoring
-from prompted_explore.agents.checkpoint import read_checkpoint, replay_metrics, rewind_proposals, write_checkpoint
+from prompted_explore.agents.checkpoint import read_checkpoint, rewind_proposals
 from prompted_explore.agents.low_level_snapshot import PROPOSALS, find_snapshot, sac_phase_key
 from prompted_explore.agents.run_state import RunState
 from prompted_explore.cpu_share import thread_share
 from prompted_explore.run.builders import build_env, build_mixer
+from prompted_explore.run.recorder import RunRecorder, recording
 from prompted_explore.run.seeds import RunSeeds
 from prompted_explore.run_environment import TAG_PREFIX, as_tags, git_commit
-from prompted_explore.run_files import CHECKPOINT, CONFIG
+from prompted_explore.run_files import CHECKPOINT
 from prompted_explore.run_identity import VOLATILE, check_resume, config_hash, is_guided, resume_wanted, write_identity
-from prompted_explore.tracking.metric_buffer import BUFFER
-from prompted_explore.tracking.mlflow_store import (
-    TrackingServerLost,
-    flatten,
-    import_mlflow,
-    is_server,
-    masked_uri,
-    prepare_store,
-    server_answers,
-    short_http,
-)
+from prompted_explore.tracking.mlflow_store import prepare_store
 from prompted_explore.tracking.sweep import PARENT_ENV
 
 log = logging.getLogger(__name__)
@@ -50,8 +41,7 @@ class RunContext:
     fresh run); ``reached`` maps success thresholds to the env step that first reached them, across phases."""
 
     cfg: DictConfig
-    out: Path
-    run_id: str
+    recorder: RunRecorder  # the output folder, the MLflow run, the metrics and checkpoints
     commit: str
     eval_env: object
     mixer: object | None
@@ -61,8 +51,16 @@ class RunContext:
     closing: list = field(default_factory=list)  # envs a phase opened, closed with the run
 
     @property
+    def out(self) -> Path:
+        return self.recorder.out
+
+    @property
+    def run_id(self) -> str:
+        return self.recorder.run_id
+
+    @property
     def ckpt_dir(self) -> Path:
-        return self.out / CHECKPOINT
+        return self.recorder.ckpt_dir
 
     @property
     def total_steps(self) -> int:
@@ -87,14 +85,11 @@ class RunContext:
     def donor_snapshot(self) -> RunState | None:
         """The boundary state of a FINISHED SAC run of the same SAC phase (see agents.low_level_snapshot)."""
         snap_dir = self.snapshot_dir()
-        return find_snapshot(snap_dir, import_mlflow().tracking.MlflowClient()) if snap_dir else None
+        return find_snapshot(snap_dir, self.recorder.client) if snap_dir else None
 
     def write_boundary(self, state: RunState, metrics: list) -> None:
-        """The end of the gate method's SAC phase: checkpoint it (a kill from here on resumes in the
-        gate), then write its metrics to MLflow."""
-        if self.cfg.budget.checkpoint_every > 0:
-            write_checkpoint(self.ckpt_dir, state, None, metrics)
-        BUFFER.write(metrics)
+        """The end of the gate method's SAC phase (see RunRecorder.boundary)."""
+        self.recorder.boundary(state, metrics, checkpointing=self.cfg.budget.checkpoint_every > 0)
 
     def mixer_state(self) -> dict | None:
         return self.mixer.state() if self.mixer is not None else None
@@ -105,7 +100,7 @@ def _resume_decision(cfg: DictConfig, out: Path) -> RunState | None:
     if not resume_wanted(cfg, out, state is not None):
         state = None
     elif state is None:
-        raise FileNotFoundError(f"resume=true but there is no checkpoint in {out / 'checkpoint'}")
+        raise FileNotFoundError(f"resume=true but there is no checkpoint in {out / CHECKPOINT}")
     if state is not None:
         check_resume(out, cfg)  # the checkpoint continues only under the config that wrote it
         rewind_proposals(out / CHECKPOINT)  # the records after it are proposed again
@@ -140,69 +135,15 @@ def _embedded_threads(cfg: DictConfig) -> dict[str, str]:
     return {"embedded_threads": str(thread_share(int(emb.n_threads)))}
 
 
-def _record_start(cfg: DictConfig, out: Path, tags: dict) -> None:
-    """A fresh run's params, tags, resolved config and command line."""
-    mlflow = import_mlflow()
-    resolved = OmegaConf.to_container(cfg, resolve=True)
-    mlflow.log_params(flatten(resolved))
-    mlflow.set_tags(tags)
-    (out / CONFIG).write_text(OmegaConf.to_yaml(resolved))
-    mlflow.log_artifact(str(out / CONFIG))
-    overrides = out / ".hydra" / "overrides.yaml"  # the command line that made this run
-    if overrides.exists():
-        mlflow.log_artifact(str(overrides))
-
-
-def _check_environment_on_resume(run_id: str, now: dict[str, str]) -> None:
+def _check_environment_on_resume(rec: RunRecorder, now: dict[str, str]) -> None:
     """A resumed run continues under the environment it started in, or says what changed: its first
     segment's ``runtime.*`` tags stay; the differences are logged and tagged ``runtime_resumed.*``."""
-    mlflow = import_mlflow()
-    was = {k: v for k, v in mlflow.get_run(run_id).data.tags.items() if k.startswith(TAG_PREFIX)}
+    was = {k: v for k, v in rec.tags().items() if k.startswith(TAG_PREFIX)}
     changed = {k: v for k, v in now.items() if k in was and was[k] != v}
     if changed:
-        log.warning("run %s resumes in another environment: %s", run_id,
+        log.warning("run %s resumes in another environment: %s", rec.run_id,
                     ", ".join(f"{k}: {was[k]} -> {v}" for k, v in changed.items()))
-        mlflow.set_tags({"runtime_resumed." + k[len(TAG_PREFIX):]: v for k, v in changed.items()})
-
-
-def _lost_message(cfg: DictConfig, out: Path, run_id: str, err: BaseException) -> str:
-    """What a user needs when the server dropped: where the unsent metrics are, and the command."""
-    state = read_checkpoint(out / CHECKPOINT) if cfg.budget.checkpoint_every > 0 else None
-    why = masked_uri(str(err)).splitlines()[0] if str(err) else ""
-    why = why if len(why) <= 240 else why[:240] + " ..."
-    head = (f"MLflow tracking server {masked_uri(cfg.logger.tracking_uri)} stopped answering during run "
-            f"{cfg.run_name} (MLflow run {run_id}; {type(err).__name__}: {why}). ")
-    if state is None:
-        why_none = "writes no checkpoints (budget.checkpoint_every=0)" if cfg.budget.checkpoint_every <= 0 else \
-            "had written no checkpoint yet"
-        return head + f"This run {why_none}: run it again once the server answers."
-    return head + (f"Every metric the server did not get is in the checkpoint {out / 'checkpoint'} (env step "
-                   f"{state.num_timesteps}, a write-ahead log): once the server answers again, run the same command "
-                   "with resume=true; it continues this MLflow run and writes them, none lost and none twice.")
-
-
-@contextmanager
-def _mlflow_run(cfg: DictConfig, out: Path, start: dict) -> Iterator:
-    """``mlflow.start_run`` whose failure path does not wait on a server that is gone: MLflow would
-    retry ending the run for minutes; here one short try, then ``TrackingServerLost`` with the way on."""
-    mlflow = import_mlflow()
-    run = mlflow.start_run(**start)
-    try:
-        yield run
-        mlflow.end_run("FINISHED")
-    except BaseException as err:
-        uri = cfg.logger.tracking_uri
-        if not (is_server(uri) and server_answers(uri) is not None):
-            mlflow.end_run("FAILED")  # (a no-op when end_run("FINISHED") itself failed: it pops the run first)
-            raise
-        with short_http():
-            try:
-                mlflow.end_run("FAILED")
-            except Exception:  # noqa: BLE001 - the server is gone; the run stays RUNNING until resumed
-                pass
-        if not isinstance(err, Exception):
-            raise
-        raise TrackingServerLost(_lost_message(cfg, out, run.info.run_id, err)) from err
+        rec.set_tags({"runtime_resumed." + k[len(TAG_PREFIX):]: v for k, v in changed.items()})
 
 
 @contextmanager
@@ -210,29 +151,26 @@ def open_run(cfg: DictConfig) -> Iterator[RunContext]:
     """Decide fresh or resumed, open the MLflow run (a sweep's job as a child of the sweep's run),
     build what the phases share; close the envs and end the MLflow run at the end. A tracking server
     that does not answer fails before anything else (``prepare_store``); one that stops answering
-    mid-run ends the run with ``TrackingServerLost`` (see ``_mlflow_run``, tracking.metric_buffer)."""
+    mid-run ends the run with ``TrackingServerLost`` (see ``run.recorder.recording``, tracking.metric_buffer)."""
     cpu_pin.verify()  # torch and numpy on the pinned code paths, or no run at all
     exp_id = prepare_store(cfg.logger.tracking_uri, cfg.logger.experiment)
     out = Path(cfg.paths.output_dir)
     out.mkdir(parents=True, exist_ok=True)
     resumed = _resume_decision(cfg, out)
-    BUFFER.drop()
-    BUFFER.autocommit = cfg.budget.checkpoint_every <= 0
     commit = git_commit(cfg.paths.root)
     tags = {"method": cfg.method, "seed": str(cfg.seed), "git_commit": commit, "config_hash": config_hash(cfg)}
     if os.environ.get(PARENT_ENV) and resumed is None:
         tags["mlflow.parentRunId"] = os.environ[PARENT_ENV]  # a job of a sweep: child of its parent run
-    start = {"run_id": resumed.run_id} if resumed else {"experiment_id": exp_id, "run_name": cfg.run_name}
-    with _mlflow_run(cfg, out, start) as run:
+    with recording(cfg, exp_id, resumed, tags) as rec:
         runtime = as_tags()
         if resumed is None:
-            _record_start(cfg, out, {**tags, **runtime, **_embedded_threads(cfg)})
+            rec.record_start(cfg, {**runtime, **_embedded_threads(cfg)})
         else:
-            _check_environment_on_resume(run.info.run_id, runtime)
-            replay_metrics(out / CHECKPOINT)
+            _check_environment_on_resume(rec, runtime)
+            rec.replay_checkpoint()
         eval_env = build_env(cfg, training=False)
         mixer, proposer = build_mixer(cfg, out)
-        ctx = RunContext(cfg, out, run.info.run_id, commit, eval_env, mixer, proposer, resumed)
+        ctx = RunContext(cfg, rec, commit, eval_env, mixer, proposer, resumed)
         try:
             yield ctx
         finally:

@@ -4,7 +4,6 @@ scenes plus the shipped scene files), its ``final/*`` metrics, and the run's art
 from __future__ import annotations
 
 import csv
-import json
 from pathlib import Path
 
 from prompted_explore.envs.rendering import record_episode
@@ -15,8 +14,6 @@ from prompted_explore.run.context import RunContext
 from prompted_explore.run.phases import PhaseResult
 from prompted_explore.run.seeds import RunSeeds
 from prompted_explore.run_files import EPISODE_GIF, EVAL_HISTORY, FINAL_EVAL, MODEL, PROPOSAL_REASONS, PROPOSALS
-from prompted_explore.tracking.metric_buffer import BUFFER
-from prompted_explore.tracking.mlflow_store import import_mlflow
 
 
 def final_metrics(ctx: RunContext, result: PhaseResult, summary: dict, episodes: int) -> dict:
@@ -34,30 +31,31 @@ def final_metrics(ctx: RunContext, result: PhaseResult, summary: dict, episodes:
 
 
 def log_artifacts(ctx: RunContext, result: PhaseResult, rows: list[dict]) -> None:
-    mlflow, out = import_mlflow(), ctx.out
-    with (out / FINAL_EVAL).open("w", newline="") as f:
+    rec = ctx.recorder
+    with rec.path(FINAL_EVAL).open("w", newline="") as f:
         w = csv.DictWriter(f, fieldnames=sorted({k for r in rows for k in r}))
         w.writeheader()
         w.writerows(rows)
-    (out / EVAL_HISTORY).write_text(json.dumps(result.history, indent=1))
+    rec.write_json(EVAL_HISTORY, result.history)
     if ctx.mixer is not None and ctx.mixer.reasons:
-        (out / PROPOSAL_REASONS).write_text(json.dumps(dict(sorted(ctx.mixer.reasons.items())), indent=1))
+        rec.write_json(PROPOSAL_REASONS, dict(sorted(ctx.mixer.reasons.items())))
     for name in (PROPOSAL_REASONS, FINAL_EVAL, EVAL_HISTORY, MODEL):
-        if (out / name).exists():
-            mlflow.log_artifact(str(out / name))
+        if rec.path(name).exists():
+            rec.log_artifact(name)
     if ctx.proposer is not None:
         ctx.proposer.close()
-        if (out / PROPOSALS).exists():
-            mlflow.log_artifact(str(out / PROPOSALS))
+        if rec.path(PROPOSALS).exists():
+            rec.log_artifact(PROPOSALS)
     if ctx.cfg.logger.gif:
-        mlflow.log_artifact(str(record_gif(ctx, result)))
+        record_gif(ctx, result)
+        rec.log_artifact(EPISODE_GIF)
 
 
 def record_gif(ctx: RunContext, result: PhaseResult) -> Path:
     """One high-occlusion episode of the final policy, rendered in the policy's own action frame and
     observation scaling."""
     env = build_env(ctx.cfg, training=False, render_mode="rgb_array")
-    path = ctx.out / EPISODE_GIF
+    path = ctx.recorder.path(EPISODE_GIF)
     record_episode(env, result.policy, path, seed=RunSeeds.of(ctx.cfg.seed).gif, options={"occlusion": "high"})
     env.close()
     return path
@@ -70,10 +68,7 @@ def finish(ctx: RunContext, result: PhaseResult) -> dict:
     summary, rows = evaluate_policy(result.policy, ctx.eval_env, cfg.budget.final_eval_episodes, RunSeeds.of(cfg.seed).evaluation,
                                     cfg.eval_set.seed_offset, scenes)
     final = final_metrics(ctx, result, summary, len(rows))
-    BUFFER.write_missing([(k, v, ctx.total_steps) for k, v in final.items()])
+    ctx.recorder.write_missing([(k, v, ctx.total_steps) for k, v in final.items()])
     log_artifacts(ctx, result, rows)
-    mlflow = import_mlflow()
-    if hasattr(mlflow, "flush_async_logging"):
-        mlflow.flush_async_logging()
     return {"run_id": ctx.run_id, "success_rate": summary["all"]["success_rate"],
             "avg_steps": summary["all"]["avg_steps"], "action_sources": result.sources}

@@ -29,7 +29,7 @@ from prompted_explore.agents.ppo_gate import GateEnv, GatePolicy, ModePriorPolic
 from prompted_explore.agents.run_state import GATE, RunState
 from prompted_explore.agents.run_state import SAC as SAC_PHASE
 from prompted_explore.run.builders import (
-    attach_mlflow_logger,
+    attach_metric_log,
     build_env,
     build_gate_env,
     build_model,
@@ -42,8 +42,6 @@ from prompted_explore.run.context import RunContext
 from prompted_explore.run.seeds import RunSeeds
 from prompted_explore.run_files import LOW_LEVEL
 from prompted_explore.run_files import MODEL as RUN_MODEL
-from prompted_explore.tracking.metric_buffer import BUFFER
-from prompted_explore.tracking.mlflow_store import import_mlflow
 
 
 @dataclass
@@ -75,38 +73,39 @@ class TrainSac:
         cfg, state = ctx.cfg, ctx.resumed
         env = build_env(cfg, training=True)
         ctx.closing.append(env)
-        cb = TrainingCallback(ctx.eval_env, ctx.monitoring(), reached=ctx.reached)
+        rec = ctx.recorder
+        cb = TrainingCallback(ctx.eval_env, ctx.monitoring(), rec.log, reached=ctx.reached)
         if state is not None:
             model = restore_model(ctx.ckpt_dir, GuidedSAC, env)
             model.mixer = ctx.mixer
             continue_from(state, ctx.mixer, cb)
-            attach_mlflow_logger(model)
+            attach_metric_log(model, rec.log)
         else:
-            model = build_model(cfg, env, ctx.mixer)
+            model = build_model(cfg, env, ctx.mixer, rec.log)
         done = state.num_timesteps if state is not None else 0
         model.learn(total_timesteps=self.steps - done, callback=self._callbacks(ctx, cb, done),
                     reset_num_timesteps=state is None)
-        model.save(ctx.out / (LOW_LEVEL if self.boundary else RUN_MODEL))
+        model.save(rec.path(LOW_LEVEL if self.boundary else RUN_MODEL))
         result = PhaseResult(model, deterministic(model), self.steps, dict(model.action_sources), list(cb.history))
-        metrics = BUFFER.take()
+        metrics = rec.take()
         if self.boundary:
             result.state = RunState.boundary(ctx.run_id, self.steps, ctx.reached, result.history, result.sources,
                                              ctx.mixer_state())
             ctx.write_boundary(result.state, metrics)
         else:
-            BUFFER.write(metrics)
+            rec.write(metrics)
         return result
 
     def _callbacks(self, ctx: RunContext, cb: TrainingCallback, done: int) -> list:
         every = ctx.cfg.budget.checkpoint_every
         callbacks = [cb]
         if every > 0:
-            callbacks.append(CheckpointCallback(ctx.ckpt_dir, every, lambda n: RunState(
+            callbacks.append(CheckpointCallback(ctx.recorder.checkpoint, every, lambda n: RunState(
                 ctx.run_id, SAC_PHASE, n, n, cb.state(), ctx.mixer_state())))
         snap_dir, fork = ctx.snapshot_dir(), ctx.gate_boundary
         if snap_dir is not None and not self.boundary and done < fork < self.steps:
             # this run's first `fork` steps are the gate method's SAC phase: leave them to share
-            callbacks.append(SnapshotCallback(snap_dir, fork, ctx.run_id, cb, ctx.mixer, ctx.out / PROPOSALS))
+            callbacks.append(SnapshotCallback(snap_dir, fork, ctx.run_id, cb, ctx.mixer, ctx.recorder.path(PROPOSALS)))
         return callbacks
 
 
@@ -118,13 +117,13 @@ class ForkedSac:
         self.snapshot = snapshot
 
     def run(self, ctx: RunContext, prev: PhaseResult | None) -> PhaseResult:
-        snap_dir, donor = ctx.snapshot_dir(), self.snapshot.run_id
-        shutil.copyfile(snap_dir / MODEL, ctx.out / LOW_LEVEL)
+        snap_dir, donor, rec = ctx.snapshot_dir(), self.snapshot.run_id, ctx.recorder
+        shutil.copyfile(snap_dir / MODEL, rec.path(LOW_LEVEL))
         if (snap_dir / PROPOSALS).exists():
-            shutil.copyfile(snap_dir / PROPOSALS, ctx.out / PROPOSALS)
-        import_mlflow().set_tag("low_level_forked_from", donor)
+            shutil.copyfile(snap_dir / PROPOSALS, rec.path(PROPOSALS))
+        rec.set_tags({"low_level_forked_from": donor})
         state = self.snapshot.with_run(ctx.run_id)
-        ctx.write_boundary(state, donor_metrics(import_mlflow().tracking.MlflowClient(), donor, state.low_steps))
+        ctx.write_boundary(state, donor_metrics(rec.client, donor, state.low_steps))
         return _low_level_at(ctx, state)
 
 
@@ -137,7 +136,7 @@ class FinishedSac:
 
 def _low_level_at(ctx: RunContext, state: RunState) -> PhaseResult:
     set_torch_threads(ctx.cfg)
-    low_level = SAC.load(ctx.out / LOW_LEVEL, device="cpu")
+    low_level = SAC.load(ctx.recorder.path(LOW_LEVEL), device="cpu")
     return PhaseResult(low_level, deterministic(low_level), state.low_steps, dict(state.sac_sources),
                        list(state.sac_history), state)
 
@@ -146,7 +145,7 @@ class GivenLowLevel:
     """``gate.low_level``: a trained SAC low level (path or runs:/ URI); the gate gets the whole budget."""
 
     def run(self, ctx: RunContext, prev: PhaseResult | None) -> PhaseResult:
-        low_level = load_low_level(ctx.cfg.gate.low_level)
+        low_level = load_low_level(ctx.cfg.gate.low_level, ctx.cfg.logger.tracking_uri)
         state = ctx.resumed or RunState(ctx.run_id, GATE, mixer=ctx.mixer_state())
         return PhaseResult(low_level, deterministic(low_level), 0, {}, [], state)
 
@@ -163,7 +162,8 @@ class TrainGate:
         ctx.closing.append(env)
         env.t = offset  # the guidance window counts env steps of the whole method
         gate, prior = None, gate_cfg.mode_prior
-        cb = TrainingCallback(ctx.eval_env, ctx.monitoring(), make_policy=lambda: GatePolicy(gate, low_level, prior),
+        rec = ctx.recorder
+        cb = TrainingCallback(ctx.eval_env, ctx.monitoring(), rec.log, make_policy=lambda: GatePolicy(gate, low_level, prior),
                               step_offset=offset, reached=ctx.reached)
         if state.phase_timesteps > 0:
             gate = restore_model(ctx.ckpt_dir, PPO, Monitor(env))
@@ -172,14 +172,14 @@ class TrainGate:
             env.load_state(state.gate_env)
         if gate is None:
             gate = _new_gate(cfg, env)
-        attach_mlflow_logger(gate, step_offset=offset)
+        attach_metric_log(gate, rec.log, step_offset=offset)
         done = state.phase_timesteps
         gate.learn(total_timesteps=ctx.total_steps - offset - done, callback=self._callbacks(ctx, cb, env, prev),
                    reset_num_timesteps=done == 0)
-        BUFFER.commit()
-        gate.save(ctx.out / RUN_MODEL)
-        if (ctx.out / LOW_LEVEL).exists():
-            import_mlflow().log_artifact(str(ctx.out / LOW_LEVEL))
+        rec.commit()
+        gate.save(rec.path(RUN_MODEL))
+        if rec.path(LOW_LEVEL).exists():
+            rec.log_artifact(LOW_LEVEL)
         sources = dict(prev.sources)
         for k, v in env.sources.items():
             sources[k] = sources.get(k, 0) + v
@@ -190,7 +190,7 @@ class TrainGate:
         every, offset = ctx.cfg.budget.checkpoint_every, prev.steps
         if every <= 0:
             return [cb]
-        return [cb, CheckpointCallback(ctx.ckpt_dir, every, lambda n: RunState(
+        return [cb, CheckpointCallback(ctx.recorder.checkpoint, every, lambda n: RunState(
             ctx.run_id, GATE, offset + n, n, cb.state(), ctx.mixer_state(), low_steps=offset,
             sac_sources=dict(prev.sources), sac_history=list(prev.history), gate_env=env.state()), step_offset=offset)]
 

@@ -1,14 +1,17 @@
-"""SB3 logger output that forwards scalar records to the active MLflow run in one batched call."""
+"""SB3 logger output that forwards scalar records to a run's metric log (``run.recorder.RunRecorder.log``)."""
 
 from __future__ import annotations
 
+from collections.abc import Callable
+
 from stable_baselines3.common.logger import KVWriter
 
-from prompted_explore.tracking.metric_buffer import BUFFER
+MetricLog = Callable[[dict, int], None]  # (metrics, env step) -> None
 
 
 class MLflowOutputFormat(KVWriter):
-    def __init__(self, step_offset: int = 0) -> None:
+    def __init__(self, log: MetricLog, step_offset: int = 0) -> None:
+        self.log = log
         self.step_offset = step_offset  # env steps of an earlier phase (the gate's SAC low level)
 
     def write(self, key_values: dict, key_excluded: dict, step: int = 0) -> None:
@@ -21,7 +24,7 @@ class MLflowOutputFormat(KVWriter):
                 name = key.replace("train/", "losses/", 1) if key.startswith("train/") and "loss" in key else key
                 metrics[name] = float(value)
         if metrics:
-            BUFFER.log(metrics, self.step_offset + step)
+            self.log(metrics, self.step_offset + step)
 
     def close(self) -> None:
         pass

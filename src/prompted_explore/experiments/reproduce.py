@@ -1,12 +1,13 @@
 """``make reproduce-table``: run the runs that are missing, then build Table I, the figures and the
 ablation table from MLflow.
 
-    python -m prompted_explore.analysis.reproduce --profile paper|quick [--seeds 0 1] [--parts table ablation window]
-                                                  [--dry-run | --build-only] [--out DIR] [extra Hydra overrides]
+    python -m prompted_explore.experiments.reproduce --profile paper|quick [--seeds 0 1] [--parts table ablation window]
+                                   [--guides llm_sac_shaping ...] [--dry-run | --build-only] [--out DIR] [extra Hydra overrides]
 
-Parts: ``table`` (the three Table I methods), ``ablation`` (heuristic / random proposers, sparse
-reward), ``window`` (llm_sac_shaping at the profile's other T_guide values; T_guide = 0 is the
-SAC + shaping run). A run is identified by its resolved config (the ``config_hash`` tag, see
+Parts: ``table`` (the Table I methods of conf/sweep/method_seeds.yaml), ``ablation`` (heuristic / random
+proposers, sparse reward), ``window`` (each guide of ``grids.WINDOW_GUIDES`` — the LLM and its heuristic
+candidates without it — at the T_guide values of conf/sweep/t_guide_seeds.yaml; T_guide = 0 is the
+SAC + shaping run; ``--guides`` picks some, e.g. the LLM on fewer seeds in a second invocation). A run is identified by its resolved config (the ``config_hash`` tag, see
 ``run_identity.config_hash``): only runs without a FINISHED run of the same hash are launched, as one Hydra
 joblib multirun per set of overrides (methods x seeds, ``--n-jobs`` at a time), so a second
 invocation launches nothing. Runs live in ``--runs-dir``/<budget>/<overrides> and are launched with
@@ -48,15 +49,17 @@ from prompted_explore.analysis.table import (
     to_markdown,
     write_table,
 )
+from prompted_explore.config_compose import compose_train
+from prompted_explore.experiments.grids import WINDOW_GUIDES, paper_seeds, table_methods, window_t_guides
 from prompted_explore.project import ROOT
 from prompted_explore.run_environment import write_meta
 from prompted_explore.tracking.mlflow_store import configured_tracking_uri, masked_uri
 
 REFERENCE_RUNS = ROOT / "experiments" / "results" / "reference_policies" / "reference_runs.csv"
 PARTS = ("table", "ablation", "window")
-PROFILES = {
-    "paper": {"budget": "paper", "seeds": [0, 1, 2, 3, 4], "t_guide": [1000, 2500, 10000]},
-    "quick": {"budget": "quick", "seeds": [0], "t_guide": [1000]},
+PROFILES = {  # the paper profile's grid is the sweep files' (experiments.grids); quick is one seed, one window
+    "paper": {"budget": "paper", "seeds": paper_seeds(), "t_guide": window_t_guides("paper"), "guides": list(WINDOW_GUIDES)},
+    "quick": {"budget": "quick", "seeds": [0], "t_guide": [1000], "guides": list(WINDOW_GUIDES)},
 }
 THRESHOLDS = (0.5, 0.7, 0.9)  # the steps-to-success columns runs.csv always carries
 Job = tuple[str, int, tuple[str, ...]]  # (method, seed, extra overrides)
@@ -67,33 +70,26 @@ def planned_jobs(profile: dict, parts: list[str]) -> dict[str, list[Job]]:
     seeds = profile["seeds"]
     jobs: dict[str, list[Job]] = {}
     if "table" in parts:
-        jobs["table"] = [(m, s, ()) for m in TABLE_I for s in seeds]
+        jobs["table"] = [(m, s, ()) for m in profile.get("methods", table_methods()) for s in seeds]
     if "ablation" in parts:
         jobs["ablation"] = [(m, s, ()) for m in ABLATION for s in seeds]
     if "window" in parts:
-        jobs["window"] = [(m, s, ()) for m in ("sac_shaping", "llm_sac_shaping") for s in seeds] + [
-            ("llm_sac_shaping", s, (f"guidance.t_guide={t}",)) for t in profile["t_guide"] for s in seeds]
+        guides = profile["guides"]
+        jobs["window"] = [(m, s, ()) for m in ("sac_shaping", *guides) for s in seeds] + [
+            (g, s, (f"guidance.t_guide={t}",)) for g in guides for t in profile["t_guide"] for s in seeds]
     return jobs
 
 
 def planned_hashes(profile: dict, jobs: list[Job], extra: list[str]) -> dict[Job, str]:
-    from hydra import compose, initialize_config_dir
-    from hydra.core.global_hydra import GlobalHydra
-
-    from prompted_explore.config_schema import register
     from prompted_explore.run_identity import config_hash
 
-    register()
-    GlobalHydra.instance().clear()
-    out = {}
-    with initialize_config_dir(config_dir=str(ROOT / "conf"), version_base="1.3"):
-        for job in dict.fromkeys(jobs):
-            method, seed, over = job
-            cfg = compose("train", overrides=[f"experiment={method}", f"seed={seed}", f"budget={profile['budget']}",
-                                              *over, *extra])
-            out[job] = config_hash(cfg)
-    GlobalHydra.instance().clear()
-    return out
+    return {job: config_hash(compose_train([f"experiment={job[0]}", f"seed={job[1]}", f"budget={profile['budget']}",
+                                            *job[2], *extra])) for job in dict.fromkeys(jobs)}
+
+
+def jobs_guides(window_jobs: list[Job]) -> list[str]:
+    """The guides a window part covers, in WINDOW_GUIDES order."""
+    return [g for g in WINDOW_GUIDES if any(m == g for m, _, _ in window_jobs)]
 
 
 def missing_runs(tracking_uri: str, experiment: str, planned: dict[Job, str]) -> list[Job]:
@@ -196,10 +192,10 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
         sections += ["## Proposer and shaping ablation", "", ablation_md(a), "",
                      "![which guide](time_to_success_guides.png)", ""]
     if "window" in jobs:
-        w = window_summary(part("window"), curves)
+        w = window_summary(part("window"), curves, guides=tuple(jobs_guides(jobs["window"])))
         w.to_csv(out / "window.csv", index=False)
         (out / "window.md").write_text(window_markdown(w) + "\n")
-        written["window"] = plot_guidance_window(w, out, title=f"Guidance window ({title}; T_guide = 0: no LLM)")
+        written["window"] = plot_guidance_window(w, out, title=f"Guidance window ({title}; T_guide = 0: no guide)")
         sections += ["## Guidance window", "", window_markdown(w), "",
                      "![guidance window](guidance_window.png)", ""]
     if len(every):  # the grasp-bias diagnosis over every method present (sparse rows come with the ablation)
@@ -249,6 +245,8 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--profile", choices=sorted(PROFILES), default="paper")
     ap.add_argument("--parts", nargs="+", choices=PARTS, default=list(PARTS))
+    ap.add_argument("--guides", nargs="+", choices=WINDOW_GUIDES, default=None,
+                    help="the window part for these guides only (e.g. the LLM on fewer seeds, in its own invocation)")
     ap.add_argument("--seeds", type=int, nargs="+", default=None,
                     help="run only these of the profile's seeds (a long reproduction can be continued later)")
     ap.add_argument("--tracking-uri", default=configured_tracking_uri(),
@@ -270,6 +268,8 @@ def main(argv=None) -> int:
     profile = dict(PROFILES[args.profile])
     if args.seeds is not None:
         profile["seeds"] = sorted(set(args.seeds))
+    if args.guides is not None:
+        profile["guides"] = list(args.guides)
     from prompted_explore.tracking.mlflow_store import prepare_store
 
     prepare_store(args.tracking_uri, args.experiment)
@@ -285,7 +285,7 @@ def main(argv=None) -> int:
     out = args.out or ROOT / "experiments" / "results" / args.profile
     build_outputs(args.tracking_uri, args.experiment, jobs, planned, out, f"{args.profile} profile",
                   references=references_for(args.reference_runs, profile, args.overrides))
-    write_meta(out, "python -m prompted_explore.analysis.reproduce " + masked_uri(" ".join(argv if argv is not None else sys.argv[1:])),
+    write_meta(out, "python -m prompted_explore.experiments.reproduce " + masked_uri(" ".join(argv if argv is not None else sys.argv[1:])),
                ROOT, profile=args.profile, parts=args.parts, seeds=profile["seeds"], planned_runs=len(planned),
                launched=[] if args.build_only else [list(m) for m in missing],
                missing=[list(m) for m in missing] if args.build_only else [], wall_time_s=round(time.time() - t0, 1))
