@@ -1,4 +1,4 @@
-"""What the CPU pin (``prompted_explore.cpu_pin``) costs: ``bench_train.py`` under each pin level
+"""What the CPU pin (``prompted_explore.core.cpu_pin``) costs: ``bench_train.py`` under each pin level
 (``PROMPTED_EXPLORE_CPU_PIN=avx2|strict|off``; off: torch, MKL, oneDNN and numpy pick their own code
 paths), each in its own process (the pin acts before torch loads), levels alternating within a round so
 a slow spell of the machine hits all of them.
@@ -22,8 +22,8 @@ import sys
 import time
 from pathlib import Path
 
-from prompted_explore.cpu_pin import PIN_SWITCH, VARIABLES
-from prompted_explore.run_environment import write_meta
+from prompted_explore.core.cpu_pin import PIN_SWITCH, VARIABLES
+from prompted_explore.core.run_environment import write_meta
 
 HERE = Path(__file__).resolve().parent
 

@@ -210,7 +210,7 @@ def main() -> int:
         w.writerow(["proposer", *keys])
         for name, s in results.items():
             w.writerow([name, *[s[k] for k in keys]])
-    from prompted_explore.run_environment import write_meta
+    from prompted_explore.core.run_environment import write_meta
 
     write_meta(args.out, "python experiments/eval_proposer.py " + " ".join(sys.argv[1:]), Path(__file__).resolve().parents[1],
                wall_time_s=round(time.time() - t0, 1), proposers=args.proposers, per_level=args.per_level)

@@ -38,13 +38,13 @@ from collections import defaultdict
 from datetime import date
 from pathlib import Path
 
+from prompted_explore.core.run_environment import write_meta  # noqa: E402
 from prompted_explore.envs.env import PushGraspEnv  # noqa: E402
 from prompted_explore.envs.scene import LEVELS  # noqa: E402
 from prompted_explore.guidance import backends, cache, proposers  # noqa: E402
 from prompted_explore.guidance.embedded import lookup_decoding  # noqa: E402
 from prompted_explore.guidance.factory import build_proposer  # noqa: E402
 from prompted_explore.guidance.prompt import PromptTemplate  # noqa: E402
-from prompted_explore.run_environment import write_meta  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
 STAGES = ("propose", "render", "cache_get", "cache_put", "litellm", "generate", "tokenize", "first_pass",

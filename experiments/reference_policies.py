@@ -27,11 +27,11 @@ import pandas as pd
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from gate_calibration import ROOT, paper_config  # noqa: E402
 from prompted_explore.analysis.table import LEVELS, mean_ci  # noqa: E402
+from prompted_explore.core.run_environment import write_meta  # noqa: E402
 from prompted_explore.envs.scene import load_scene_dir  # noqa: E402
 from prompted_explore.evaluation.evaluator import evaluate_policy, metrics_from_summary  # noqa: E402
 from prompted_explore.evaluation.policies import make_policy  # noqa: E402
 from prompted_explore.run.builders import build_env  # noqa: E402
-from prompted_explore.run_environment import write_meta  # noqa: E402
 
 POLICIES = ("heuristic", "random")
 

@@ -109,7 +109,7 @@ def test_ray_smoke_one_job_attaches_to_the_cluster_as_a_child(tmp_path):
     assert [c.data.tags["seed"] for c in children] == ["4"]
     assert "final/success_rate" in children[0].data.metrics
     # the CPU pin reached a worker that never saw the launching process's environment (cpu_pin)
-    from prompted_explore import cpu_pin
+    from prompted_explore.core import cpu_pin
 
     tags = children[0].data.tags
     assert tags["runtime.cpu_pin"] == cpu_pin.level()

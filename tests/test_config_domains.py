@@ -4,7 +4,7 @@ from pathlib import Path
 
 import pytest
 
-from prompted_explore.config_domains import DOMAINS, check_domains
+from prompted_explore.core.config_domains import DOMAINS, check_domains
 from prompted_explore.train import train
 from test_train import _compose
 

@@ -10,8 +10,8 @@ from pathlib import Path
 
 import pytest
 
-from prompted_explore import cpu_pin
-from prompted_explore.run_environment import PACKAGES, environment, write_meta
+from prompted_explore.core import cpu_pin
+from prompted_explore.core.run_environment import PACKAGES, environment, write_meta
 
 TESTS = Path(__file__).resolve().parent
 
@@ -76,7 +76,7 @@ def test_an_unknown_level_fails_with_the_choices():
 
 
 def test_numpy_loaded_before_the_pin_fails_verify():
-    code = ("import numpy, prompted_explore\nfrom prompted_explore import cpu_pin\n"
+    code = ("import numpy, prompted_explore\nfrom prompted_explore.core import cpu_pin\n"
             "try:\n    cpu_pin.verify()\nexcept cpu_pin.CpuPinError as e:\n    print('refused:', e)\n"
             "else:\n    print('left:', cpu_pin._numpy_features_left())")
     out = _python(code)

@@ -9,7 +9,7 @@ import sqlite3
 import mlflow
 from omegaconf import open_dict
 
-from prompted_explore.cpu_share import thread_share
+from prompted_explore.core.cpu_share import thread_share
 from prompted_explore.train import train
 from run_fingerprint import _cfg, fingerprint
 

@@ -9,7 +9,7 @@ from pathlib import Path
 SRC = Path(__file__).resolve().parents[1] / "src" / "prompted_explore"
 # rank of each part of the package: a module may import only parts of the same or a lower rank
 RANK = {
-    "cpu_pin": 0, "cpu_share": 0, "run_environment": 0, "run_files": 0, "config_schema": 0, "config_domains": 0, "project": 0, "run_identity": 0, "config_compose": 0,
+    "core": 0,
     "envs": 1,
     "guidance": 2, "shaping": 2,
     "agents": 3, "evaluation": 3, "tracking": 3,
@@ -116,7 +116,7 @@ def test_the_recorder_check_sees_an_implicit_call(tmp_path):
 
 def test_every_run_file_name_is_spelled_once():
     """The names of run_files.py appear as string literals nowhere else in the package."""
-    from prompted_explore import run_files
+    from prompted_explore.core import run_files
 
     names = {v for k, v in vars(run_files).items() if k.isupper() and isinstance(v, str)}
     spelled = [f"{p.relative_to(SRC)}:{n.lineno} {n.value!r}" for p in SRC.rglob("*.py") if p.name != "run_files.py"

@@ -85,7 +85,7 @@ def test_every_folder_with_files_has_a_meta_json():
 
 
 def test_write_meta_fills_the_schema_defaults(tmp_path, monkeypatch):
-    from prompted_explore import run_environment
+    from prompted_explore.core import run_environment
 
     monkeypatch.setattr(run_environment, "environment", lambda: {"python": "x"})
     root = Path(__file__).resolve().parents[1]

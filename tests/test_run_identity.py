@@ -7,7 +7,7 @@ from pathlib import Path
 
 import pytest
 
-from prompted_explore.run_identity import (
+from prompted_explore.core.run_identity import (
     IDENTITY_FILE,
     check_method,
     check_resume,
@@ -175,8 +175,8 @@ def test_the_held_out_evaluation_set_is_its_own_run_and_shares_no_scene_with_the
 
 
 def test_one_rule_decides_whether_a_run_is_guided(tmp_path):
+    from prompted_explore.core.run_identity import is_guided
     from prompted_explore.run.builders import build_mixer
-    from prompted_explore.run_identity import is_guided
 
     off_with_window = _compose(["experiment=sac_shaping", "guidance.t_guide=5000"], tmp_path)
     assert not is_guided(off_with_window.guidance) and off_with_window.method == "sac_shaping"

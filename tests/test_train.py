@@ -7,8 +7,8 @@ from pathlib import Path
 import pytest
 from omegaconf import OmegaConf
 
-from prompted_explore.config_compose import compose_train, with_paths
-from prompted_explore.project import CONF
+from prompted_explore.core.config_compose import compose_train, with_paths
+from prompted_explore.core.project import CONF
 
 EXPERIMENTS = sorted(p.stem for p in (CONF / "experiment").glob("*.yaml"))
 

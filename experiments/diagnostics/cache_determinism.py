@@ -23,7 +23,7 @@ import tempfile
 import time
 from pathlib import Path
 
-from prompted_explore.run_environment import write_meta
+from prompted_explore.core.run_environment import write_meta
 from prompted_explore.tracking.mlflow_store import import_mlflow
 
 ROOT = Path(__file__).resolve().parents[2]

@@ -64,7 +64,7 @@ def main() -> None:
     ap.add_argument("--out", type=Path)
     args = ap.parse_args()
     sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "src"))
-    from prompted_explore.cpu_pin import PIN_SWITCH, VARIABLES, cpu_model
+    from prompted_explore.core.cpu_pin import PIN_SWITCH, VARIABLES, cpu_model
 
     t0, rows = time.time(), {}
     for name, extra in SETTINGS.items():
@@ -79,7 +79,7 @@ def main() -> None:
     text = "\n".join(lines)
     print(text)
     if args.out:
-        from prompted_explore.run_environment import write_meta
+        from prompted_explore.core.run_environment import write_meta
 
         args.out.mkdir(parents=True, exist_ok=True)
         (args.out / "code_paths.md").write_text(text + "\n")

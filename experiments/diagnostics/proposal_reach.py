@@ -25,9 +25,9 @@ from pathlib import Path
 
 import yaml
 
+from prompted_explore.core.run_environment import write_meta
 from prompted_explore.envs.action_frame import ActionFrame, ActionFrameConfig, TargetPose
 from prompted_explore.envs.primitive_schema import Primitive
-from prompted_explore.run_environment import write_meta
 
 ROOT = Path(__file__).resolve().parents[2]
 HEADS = {"grasp": ("x offset", "y offset", "z", "yaw"),

@@ -22,9 +22,9 @@ from pathlib import Path
 
 import numpy as np
 
+from prompted_explore.core.run_environment import write_meta
 from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.guidance.heuristic import push_candidates
-from prompted_explore.run_environment import write_meta
 
 SETTINGS = {
     "offset, world direction (env=push_grasp_offset)": {"frame": "target", "push_start": "offset"},

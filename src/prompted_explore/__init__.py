@@ -1,7 +1,7 @@
 """prompted-explore: training-time-only LLM proposals for pushing-grasping policies."""
 
 # First, before numpy or torch load: one numeric code path on every x86-64 CPU (cpu_pin).
-from prompted_explore import cpu_pin
+from prompted_explore.core import cpu_pin
 
 cpu_pin.apply()
 

@@ -19,7 +19,7 @@ from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.off_policy_algorithm import OffPolicyAlgorithm
 
 from prompted_explore.agents.run_state import RunState, atomic_dir, recover_dir
-from prompted_explore.run_files import MODEL, PROPOSALS
+from prompted_explore.core.run_files import MODEL, PROPOSALS
 
 STATE = "state.json"
 METRICS = "metrics.json"  # the interval's metrics, replayed on resume if MLflow lacks them

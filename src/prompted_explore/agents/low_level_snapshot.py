@@ -24,8 +24,8 @@ from omegaconf import DictConfig, OmegaConf
 from stable_baselines3.common.callbacks import BaseCallback
 
 from prompted_explore.agents.run_state import RunState, atomic_dir
-from prompted_explore.run_files import LOW_LEVEL, PROPOSALS
-from prompted_explore.run_identity import hash_identity
+from prompted_explore.core.run_files import LOW_LEVEL, PROPOSALS
+from prompted_explore.core.run_identity import hash_identity
 
 STATE = "snapshot.json"
 MODEL = LOW_LEVEL  # a snapshot holds the low level and the proposal records up to its boundary

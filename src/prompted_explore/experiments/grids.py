@@ -6,7 +6,7 @@ from __future__ import annotations
 
 from omegaconf import OmegaConf
 
-from prompted_explore.project import CONF
+from prompted_explore.core.project import CONF
 
 # the guides of the window study: the LLM, and its heuristic candidates without it (the attribution control)
 WINDOW_GUIDES = ("heuristic_sac_shaping", "llm_sac_shaping")

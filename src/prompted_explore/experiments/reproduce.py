@@ -49,10 +49,10 @@ from prompted_explore.analysis.table import (
     to_markdown,
     write_table,
 )
-from prompted_explore.config_compose import compose_train
+from prompted_explore.core.config_compose import compose_train
+from prompted_explore.core.project import ROOT
+from prompted_explore.core.run_environment import write_meta
 from prompted_explore.experiments.grids import WINDOW_GUIDES, paper_seeds, table_methods, window_t_guides
-from prompted_explore.project import ROOT
-from prompted_explore.run_environment import write_meta
 from prompted_explore.tracking.mlflow_store import configured_tracking_uri, masked_uri
 
 REFERENCE_RUNS = ROOT / "experiments" / "results" / "reference_policies" / "reference_runs.csv"
@@ -81,7 +81,7 @@ def planned_jobs(profile: dict, parts: list[str]) -> dict[str, list[Job]]:
 
 
 def planned_hashes(profile: dict, jobs: list[Job], extra: list[str]) -> dict[Job, str]:
-    from prompted_explore.run_identity import config_hash
+    from prompted_explore.core.run_identity import config_hash
 
     return {job: config_hash(compose_train([f"experiment={job[0]}", f"seed={job[1]}", f"budget={profile['budget']}",
                                             *job[2], *extra])) for job in dict.fromkeys(jobs)}

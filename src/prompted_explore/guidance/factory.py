@@ -5,6 +5,8 @@ from __future__ import annotations
 import hashlib
 from pathlib import Path
 
+from prompted_explore.core.project import CONF
+from prompted_explore.core.run_files import PROPOSALS
 from prompted_explore.guidance.backends import LiteLLMBackend
 from prompted_explore.guidance.cache import ProposalCache
 from prompted_explore.guidance.prompt import PromptTemplate, vocabulary_text
@@ -16,8 +18,6 @@ from prompted_explore.guidance.proposer_conf import (
 )
 from prompted_explore.guidance.proposers import BaseProposer, HeuristicProposer, LLMProposer, RandomProposer
 from prompted_explore.guidance.validator import Validator, ValidatorConfig
-from prompted_explore.project import CONF
-from prompted_explore.run_files import PROPOSALS
 
 
 def build_proposer(cfg, output_dir: str | Path | None = None, seed: int = 0, validator: Validator | None = None,

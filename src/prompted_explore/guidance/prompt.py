@@ -17,11 +17,11 @@ from pathlib import Path
 
 import yaml
 
+from prompted_explore.core.project import CONF
 from prompted_explore.envs.primitive_schema import schema_dict
 from prompted_explore.guidance.contract import format_answer, parse_answer
 from prompted_explore.guidance.heuristic import fallback_grasp, grasp_candidates, push_candidates
 from prompted_explore.guidance.validator import Validator
-from prompted_explore.project import CONF
 
 PROMPT_DIR = CONF / "prompt"
 

@@ -14,12 +14,12 @@ from stable_baselines3.common.monitor import Monitor
 
 from prompted_explore.agents.guided_sac import GuidedSAC
 from prompted_explore.agents.ppo_gate import GateConfig, GateEnv
+from prompted_explore.core.run_identity import is_guided
 from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.guidance.factory import build_proposer
 from prompted_explore.guidance.mixer import EpsilonGreedyMixer
 from prompted_explore.guidance.schedule import EpsilonSchedule
 from prompted_explore.run.seeds import RunSeeds
-from prompted_explore.run_identity import is_guided
 from prompted_explore.shaping import PushFirstConfig, PushFirstShaping
 from prompted_explore.tracking.mlflow_store import import_mlflow
 from prompted_explore.tracking.sb3_writer import MetricLog, MLflowOutputFormat

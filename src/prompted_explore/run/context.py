@@ -17,18 +17,25 @@ from pathlib import Path
 
 from omegaconf import DictConfig
 
-from prompted_explore import cpu_pin
 from prompted_explore.agents.callbacks import Monitoring
 from prompted_explore.agents.checkpoint import read_checkpoint, rewind_proposals
 from prompted_explore.agents.low_level_snapshot import PROPOSALS, find_snapshot, sac_phase_key
 from prompted_explore.agents.run_state import RunState
-from prompted_explore.cpu_share import thread_share
+from prompted_explore.core import cpu_pin
+from prompted_explore.core.cpu_share import thread_share
+from prompted_explore.core.run_environment import TAG_PREFIX, as_tags, git_commit
+from prompted_explore.core.run_files import CHECKPOINT
+from prompted_explore.core.run_identity import (
+    VOLATILE,
+    check_resume,
+    config_hash,
+    is_guided,
+    resume_wanted,
+    write_identity,
+)
 from prompted_explore.run.builders import build_env, build_mixer
 from prompted_explore.run.recorder import RunRecorder, recording
 from prompted_explore.run.seeds import RunSeeds
-from prompted_explore.run_environment import TAG_PREFIX, as_tags, git_commit
-from prompted_explore.run_files import CHECKPOINT
-from prompted_explore.run_identity import VOLATILE, check_resume, config_hash, is_guided, resume_wanted, write_identity
 from prompted_explore.tracking.mlflow_store import prepare_store
 from prompted_explore.tracking.sweep import PARENT_ENV
 

@@ -6,6 +6,7 @@ from __future__ import annotations
 import csv
 from pathlib import Path
 
+from prompted_explore.core.run_files import EPISODE_GIF, EVAL_HISTORY, FINAL_EVAL, MODEL, PROPOSAL_REASONS, PROPOSALS
 from prompted_explore.envs.rendering import record_episode
 from prompted_explore.envs.scene import load_scene_dir
 from prompted_explore.evaluation.evaluator import evaluate_policy, metrics_from_summary
@@ -13,7 +14,6 @@ from prompted_explore.run.builders import build_env
 from prompted_explore.run.context import RunContext
 from prompted_explore.run.phases import PhaseResult
 from prompted_explore.run.seeds import RunSeeds
-from prompted_explore.run_files import EPISODE_GIF, EVAL_HISTORY, FINAL_EVAL, MODEL, PROPOSAL_REASONS, PROPOSALS
 
 
 def final_metrics(ctx: RunContext, result: PhaseResult, summary: dict, episodes: int) -> dict:

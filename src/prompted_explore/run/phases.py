@@ -28,6 +28,8 @@ from prompted_explore.agents.low_level_snapshot import MODEL, PROPOSALS, Snapsho
 from prompted_explore.agents.ppo_gate import GateEnv, GatePolicy, ModePriorPolicy
 from prompted_explore.agents.run_state import GATE, RunState
 from prompted_explore.agents.run_state import SAC as SAC_PHASE
+from prompted_explore.core.run_files import LOW_LEVEL
+from prompted_explore.core.run_files import MODEL as RUN_MODEL
 from prompted_explore.run.builders import (
     attach_metric_log,
     build_env,
@@ -40,8 +42,6 @@ from prompted_explore.run.builders import (
 )
 from prompted_explore.run.context import RunContext
 from prompted_explore.run.seeds import RunSeeds
-from prompted_explore.run_files import LOW_LEVEL
-from prompted_explore.run_files import MODEL as RUN_MODEL
 
 
 @dataclass

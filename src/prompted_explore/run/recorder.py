@@ -22,7 +22,7 @@ from omegaconf import DictConfig, OmegaConf
 
 from prompted_explore.agents.checkpoint import checkpoint_metrics, read_checkpoint, write_checkpoint
 from prompted_explore.agents.run_state import RunState
-from prompted_explore.run_files import CHECKPOINT, CONFIG, EPISODE_GIF, EVAL_HISTORY, FINAL_EVAL, MODEL
+from prompted_explore.core.run_files import CHECKPOINT, CONFIG, EPISODE_GIF, EVAL_HISTORY, FINAL_EVAL, MODEL
 from prompted_explore.tracking.metric_buffer import MetricBuffer, Triple
 from prompted_explore.tracking.mlflow_store import (
     TrackingServerLost,

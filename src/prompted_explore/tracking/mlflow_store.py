@@ -16,7 +16,7 @@ from collections.abc import Iterator, Mapping
 from contextlib import contextmanager
 from pathlib import Path
 
-from prompted_explore.project import ROOT
+from prompted_explore.core.project import ROOT
 
 # a key *word* naming a secret: api_key, openai_api_key, hf_token, client_secret — not max_tokens or tokenizer
 SECRET_KEY = re.compile(r"(?:^|_)(?:api_?key|token|secret|password)(?:$|_)", re.IGNORECASE)

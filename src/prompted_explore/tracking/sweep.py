@@ -17,7 +17,7 @@ from typing import Any
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig
 
-from prompted_explore.cpu_share import CONCURRENT_JOBS_ENV
+from prompted_explore.core.cpu_share import CONCURRENT_JOBS_ENV
 
 PARENT_ENV = "PROMPTED_EXPLORE_PARENT_RUN_ID"
 

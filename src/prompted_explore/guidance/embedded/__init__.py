@@ -26,7 +26,7 @@ from __future__ import annotations
 import atexit
 import threading
 
-from prompted_explore.cpu_share import CONCURRENT_JOBS_ENV, thread_share
+from prompted_explore.core.cpu_share import CONCURRENT_JOBS_ENV, thread_share
 from prompted_explore.guidance.backends import import_litellm
 from prompted_explore.guidance.embedded.handler import MODEL, PROVIDER, EmbeddedLlama, EmbeddedOptions
 from prompted_explore.guidance.embedded.model import model_path

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from prompted_explore.cpu_share import thread_share
+from prompted_explore.core.cpu_share import thread_share
 
 
 def model_path() -> Path:

@@ -27,7 +27,7 @@ from pathlib import Path
 
 from omegaconf import DictConfig, OmegaConf
 
-from prompted_explore.run_files import CHECKPOINT, CHECKPOINT_OLD, IDENTITY
+from prompted_explore.core.run_files import CHECKPOINT, CHECKPOINT_OLD, IDENTITY
 
 VOLATILE = ("paths", "logger", "resume", "hydra", "run_name")
 IDENTITY_FILE = IDENTITY

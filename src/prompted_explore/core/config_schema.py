@@ -151,7 +151,7 @@ class TrainConf:
 
 
 def register() -> None:
-    from prompted_explore.run_identity import register_method_resolver
+    from prompted_explore.core.run_identity import register_method_resolver
 
     register_method_resolver()
     cs = ConfigStore.instance()

@@ -7,5 +7,5 @@ from __future__ import annotations
 
 from pathlib import Path
 
-ROOT = Path(__file__).resolve().parents[2]  # src/prompted_explore/project.py -> the repository root
+ROOT = Path(__file__).resolve().parents[3]  # src/prompted_explore/core/project.py -> the repository root
 CONF = ROOT / "conf"

@@ -12,7 +12,7 @@ from datetime import UTC, datetime
 from importlib import metadata
 from pathlib import Path
 
-from prompted_explore import cpu_pin
+from prompted_explore.core import cpu_pin
 
 # the distributions whose version changes a run's numbers or how it is recorded
 PACKAGES = ("torch", "stable-baselines3", "gymnasium", "pybullet", "numpy", "llama-cpp-python", "litellm", "mlflow",
