@@ -8,7 +8,7 @@ policy after 30,000 steps, which kept training. This evaluates each ``low_level.
 ``gate_calibration.evaluate_low_level`` and prints, per seed, both successes and their difference.
 
     python experiments/gate_vs_low_level.py --run 4=outputs/reproduce/paper/default/llm_sac_ppo_gate__seed4 \\
-        --out experiments/results/paper/seed_4
+        --out experiments/results/archive/paper/seed_4
 """
 
 from __future__ import annotations

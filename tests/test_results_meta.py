@@ -67,6 +67,14 @@ def test_meta_json_follows_the_schema(path):
         assert isinstance(meta["commit_source"], str)
 
 
+def test_current_results_apart_from_the_archive():
+    """A folder at the top of experiments/results is a current result; everything under archive/ is superseded."""
+    for path in METAS:
+        status = json.loads(path.read_text())["status"]
+        archived = path.relative_to(RESULTS).parts[0] == "archive"
+        assert status == ("superseded" if archived else "current"), f"{_id(path)}: {status} belongs {'in' if archived else 'outside'} archive/"
+
+
 def test_no_scripts_inside_the_results():
     scripts = sorted(str(p.relative_to(RESULTS)) for p in RESULTS.rglob("*") if p.is_file() and p.suffix in (".sh", ".py"))
     assert not scripts, f"move these to experiments/scripts/<results folder>/: {scripts}"
@@ -75,8 +83,8 @@ def test_no_scripts_inside_the_results():
 def test_every_folder_with_files_has_a_meta_json():
     without = []
     for folder in [RESULTS, *(p for p in RESULTS.rglob("*") if p.is_dir())]:
-        if not any(p.is_file() for p in folder.iterdir()):
-            continue
+        if not any(p.is_file() and not (folder == RESULTS and p.name == "README.md") for p in folder.iterdir()):
+            continue  # (the index of experiments/results is no result)
         chain = [folder, *folder.parents]
         chain = chain[:chain.index(RESULTS) + 1]
         if not any((d / "meta.json").is_file() for d in chain):

@@ -404,13 +404,13 @@ def test_a_failing_sweep_job_is_recorded_and_the_others_finish(tmp_path):
 
 def test_hard_variant_options_restore_the_first_setting():
     """env=push_grasp_world shaping=push_first_v0 algo.ent_coef=auto algo.gamma=0.95 is the setting
-    of experiments/results/paper_world_v0/, env=push_grasp_close that of paper_close_0a6226a/; the
+    of experiments/results/archive/paper_world_v0/, env=push_grasp_close that of paper_close_0a6226a/; the
     defaults are the calibrated ones (docs/calibration.md)."""
     hard = _compose(["experiment=sac_shaping", "env=push_grasp_world", "shaping=push_first_v0"])
     assert (hard.env.action.frame, hard.env.observation.scaling) == ("world", "none")
     assert (hard.shaping.lambda_0, hard.shaping.n_push, hard.shaping.kappa_tax) == (0.2, 2, 0.1)
     assert hard.env.motion.blocked_grasp == "close"
-    close = _compose(["experiment=sac_shaping", "env=push_grasp_close"])  # experiments/results/paper_close_0a6226a/
+    close = _compose(["experiment=sac_shaping", "env=push_grasp_close"])  # experiments/results/archive/paper_close_0a6226a/
     assert (close.env.action.frame, close.env.motion.blocked_grasp) == ("target", "close")
     default = _compose(["experiment=sac_shaping"])
     assert (default.env.action.frame, default.env.observation.scaling) == ("target", "none")

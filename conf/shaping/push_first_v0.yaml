@@ -1,5 +1,5 @@
 # Eq. (1) of the paper (training only), as first calibrated (the "hard variant" of Table I in
-# experiments/results/paper_world_v0/): its push bonus (up to 0.33 per episode) outweighs a grasp attempt
+# experiments/results/archive/paper_world_v0/): its push bonus (up to 0.33 per episode) outweighs a grasp attempt
 # (cost 0.02) while grasps rarely succeed, and the no-LLM policy collapsed into pushing. docs/calibration.md.
 name: push_first_v0
 enabled: true

@@ -10,8 +10,8 @@ low success there; the opposite bias as a high push share in low-occlusion scene
 suffices.
 
     python -m prompted_explore.analysis.grasp_bias --tracking-uri sqlite:///outputs/mlflow.db \\
-        --budget paper [--commit 0a6226a] [--out experiments/results/paper]
-    python -m prompted_explore.analysis.grasp_bias --runs-csv experiments/results/paper/runs.csv other/runs.csv
+        --budget paper [--commit 0a6226a] [--out experiments/results/<folder>]
+    python -m prompted_explore.analysis.grasp_bias --runs-csv experiments/results/archive/paper/runs.csv other/runs.csv
 
 ``--runs-csv`` reads exported ``runs.csv`` files (as ``analysis.table``) instead of a store: the files are
 the selection, so ``--budget`` and ``--commit`` do not apply to them.

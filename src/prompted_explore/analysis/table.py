@@ -5,7 +5,7 @@ never averaged with a paper run). Written as Markdown, CSV and LaTeX.
 
     python -m prompted_explore.analysis.table --tracking-uri sqlite:///outputs/mlflow.db --out experiments/results
     python -m prompted_explore.analysis.table --tracking-uri http://127.0.0.1:5000 --out outputs/results  # a server
-    python -m prompted_explore.analysis.table --runs-csv experiments/results/paper/runs.csv other/runs.csv --out ...
+    python -m prompted_explore.analysis.table --runs-csv experiments/results/archive/paper/runs.csv other/runs.csv --out ...
 
 ``--runs-csv`` builds the table from the per-run summaries a reproduction exports (``runs.csv``) instead of
 a store: seeds run into different stores (another machine, a store that is gone) combine into one table,
