@@ -1,5 +1,6 @@
-"""What a run is built from, each from its config group: the training and evaluation envs, the
-guidance mixer and its proposer, the guided SAC, a given low level, and SB3's logger into MLflow."""
+"""What a run is built from, each from its config group: the training and evaluation envs (the gate's too),
+the guidance mixer and its proposer, the guided SAC, the PPO gate, a given low level, and SB3's logger into the
+run's metric log."""
 
 from __future__ import annotations
 
@@ -8,12 +9,12 @@ from pathlib import Path
 
 import torch
 from omegaconf import DictConfig, OmegaConf
-from stable_baselines3 import SAC
+from stable_baselines3 import PPO, SAC
 from stable_baselines3.common.logger import Logger
 from stable_baselines3.common.monitor import Monitor
 
 from prompted_explore.agents.guided_sac import GuidedSAC
-from prompted_explore.agents.ppo_gate import GateConfig, GateEnv
+from prompted_explore.agents.ppo_gate import GateConfig, GateEnv, ModePriorPolicy
 from prompted_explore.core.run_identity import is_guided
 from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.guidance.factory import build_proposer
@@ -121,3 +122,12 @@ def attach_metric_log(model, log: MetricLog, step_offset: int = 0) -> None:
     logs at the model's own timestep: ``step_offset`` makes the gate's PPO log at the method's env steps."""
     model.set_logger(Logger(folder=None, output_formats=[MLflowOutputFormat(log, step_offset)]))
 
+
+def build_gate(cfg: DictConfig, env: GateEnv) -> PPO:
+    """The PPO gate over ``env`` (``algo.ppo`` passed through; the mode-prior policy when ``gate.mode_prior`` is set)."""
+    prior = env.cfg.mode_prior
+    policy, extra = ("MlpPolicy", {}) if prior is None else (ModePriorPolicy, {"mode_prior": prior})
+    kwargs = sb3_kwargs(PPO, cfg.algo.ppo, seed=RunSeeds.of(cfg.seed).learner, device="cpu", verbose=0,
+                        gamma=cfg.algo.gamma)  # the gate's discount is the method's (potential-based shaping)
+    kwargs["policy_kwargs"].update(extra)
+    return PPO(policy, Monitor(env), **kwargs)

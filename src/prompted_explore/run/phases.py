@@ -25,7 +25,7 @@ from prompted_explore.agents.callbacks import TrainingCallback
 from prompted_explore.agents.checkpoint import CheckpointCallback, continue_from, restore_model
 from prompted_explore.agents.guided_sac import GuidedSAC
 from prompted_explore.agents.low_level_snapshot import MODEL, PROPOSALS, SnapshotCallback, donor_metrics
-from prompted_explore.agents.ppo_gate import GateEnv, GatePolicy, ModePriorPolicy
+from prompted_explore.agents.ppo_gate import GateEnv, GatePolicy
 from prompted_explore.agents.run_state import GATE, RunState
 from prompted_explore.agents.run_state import SAC as SAC_PHASE
 from prompted_explore.core.run_files import LOW_LEVEL
@@ -33,15 +33,14 @@ from prompted_explore.core.run_files import MODEL as RUN_MODEL
 from prompted_explore.run.builders import (
     attach_metric_log,
     build_env,
+    build_gate,
     build_gate_env,
     build_model,
     gate_config,
     load_low_level,
-    sb3_kwargs,
     set_torch_threads,
 )
 from prompted_explore.run.context import RunContext
-from prompted_explore.run.seeds import RunSeeds
 
 
 @dataclass
@@ -171,7 +170,7 @@ class TrainGate:
         if state.gate_env is not None:
             env.load_state(state.gate_env)
         if gate is None:
-            gate = _new_gate(cfg, env)
+            gate = build_gate(cfg, env)
         attach_metric_log(gate, rec.log, step_offset=offset)
         done = state.phase_timesteps
         gate.learn(total_timesteps=ctx.total_steps - offset - done, callback=self._callbacks(ctx, cb, env, prev),
@@ -194,15 +193,6 @@ class TrainGate:
             ctx.run_id, GATE, offset + n, n, cb.state(), ctx.mixer_state(), low_steps=offset,
             sac_sources=dict(prev.sources), sac_history=list(prev.history), gate_env=env.state()), step_offset=offset)]
 
-
-
-def _new_gate(cfg, env: GateEnv) -> PPO:
-    prior = env.cfg.mode_prior
-    policy, extra = ("MlpPolicy", {}) if prior is None else (ModePriorPolicy, {"mode_prior": prior})
-    kwargs = sb3_kwargs(PPO, cfg.algo.ppo, seed=RunSeeds.of(cfg.seed).learner, device="cpu", verbose=0,
-                        gamma=cfg.algo.gamma)  # the gate's discount is the method's (potential-based shaping)
-    kwargs["policy_kwargs"].update(extra)
-    return PPO(policy, Monitor(env), **kwargs)
 
 
 def plan(ctx: RunContext) -> list:
