@@ -162,6 +162,33 @@ def test_factory_scopes_the_cache_key_and_places_the_cache(tmp_path):
         prop.close()
 
 
+def test_the_proposer_values_live_in_the_yaml_alone():
+    """No second set of defaults: a key the YAML leaves out fails naming it (the typed config has no value of
+    its own), except the two no shipped file states (endpoint, and the embedded block of an API model)."""
+    import dataclasses
+
+    from omegaconf import MISSING
+
+    from prompted_explore.guidance.factory import build_proposer, load_proposer_config
+    from prompted_explore.guidance.proposer_conf import KINDS, EmbeddedConf, proposer_conf
+
+    defaults = {(cls.__name__, f.name) for cls in (*KINDS.values(), EmbeddedConf) for f in dataclasses.fields(cls)
+                if f.default is not MISSING}
+    assert defaults == {("LLMProposerConf", "endpoint"), ("LLMProposerConf", "embedded")}
+    cfg = load_proposer_config("embedded")
+    del cfg["num_retries"]
+    with pytest.raises(ValueError, match="num_retries"):
+        proposer_conf(cfg)
+    cfg = load_proposer_config("embedded")
+    del cfg["embedded"]["key_constraint"]
+    with pytest.raises(ValueError, match="key_constraint"):
+        proposer_conf(cfg)
+    no_block = {k: v for k, v in load_proposer_config("embedded").items() if k != "embedded"}
+    with pytest.raises(ValueError, match="needs the embedded: block"):
+        build_proposer(no_block)
+    assert proposer_conf(load_proposer_config("gpt4o_mini")).embedded is None
+
+
 def test_a_chat_answer_that_starts_with_a_newline_is_still_read():
     """Chat endpoints get no newline stop (conf/proposer/openai_compatible.yaml), so an instruct model's
     leading newline does not end its answer; the server's chat path itself is exercised against

@@ -96,7 +96,7 @@ def test_provider_falls_back_to_the_full_model_outside_the_vocabulary(caplog):
     from prompted_explore.guidance import embedded
 
     litellm = embedded.import_litellm()
-    handler = embedded.register(n_threads=2, n_ctx=2048, prompt_lookup=True, seed=0, pruned_vocab=True)
+    handler = embedded.register(n_threads=2, n_ctx=2048, prompt_lookup=True, seed=0, pruned_vocab=True, key_constraint=False)
     before = handler.outside_vocab_calls
     msgs = [{"role": "user", "content": "Name of a big grey animal with a trunk: the"}]
     out = litellm.completion(model="embedded/gemma-3-270m", messages=msgs, temperature=0.0, max_tokens=6,
@@ -125,7 +125,8 @@ def test_a_pruned_copy_that_cannot_be_prepared_leaves_the_full_model_answering(m
         raise ValueError("truncated GGUF")
 
     monkeypatch.setattr(pv, "prepare", broken)
-    handler = embedded.make_handler(n_threads=2, n_ctx=2048, prompt_lookup=True, seed=0, pruned_vocab=True)
+    handler = embedded.make_handler(n_threads=2, n_ctx=2048, prompt_lookup=True, seed=0, pruned_vocab=True,
+                                    key_constraint=False)
     try:
         with caplog.at_level("WARNING"):
             text, n_in, n_out = handler._greedy("Count: 1, 2, 3,", 4)

@@ -53,6 +53,9 @@ def register_embedded(conf: LLMProposerConf, seed: int) -> dict:
     from prompted_explore.guidance import embedded
     from prompted_explore.guidance.embedded.pruned_vocab import FORMAT_VERSION
 
+    if conf.embedded is None:
+        raise ValueError(f"proposer.model={conf.model!r} runs in-process: its config needs the embedded: block "
+                         "(n_threads, n_ctx, prompt_lookup, pruned_vocab, key_constraint; conf/proposer/embedded.yaml)")
     weights, emb, greedy = embedded.model_path(), conf.embedded, conf.temperature == 0.0
     scope = {"weights": f"{weights.name}:{weights.stat().st_size}"}
     keys = emb.key_constraint and emb.prompt_lookup and greedy

@@ -2,62 +2,65 @@
 
 ``proposer`` stays an open mapping in the Hydra schema (config_schema.TrainConf), so that the composed
 config — and with it every run's config hash — holds exactly what the YAML says; ``proposer_conf``
-checks it against its kind's dataclass (unknown keys and wrong types fail, naming the key) at the run's
-start and in ``factory.build_proposer``. The defaults below serve library callers that pass a partial
-mapping; the shipped YAML files state every value.
+checks it against its kind's dataclass (unknown keys, missing keys and wrong types fail, naming the key) at
+the run's start and in ``factory.build_proposer``. The values live in the YAML alone: a field here has no
+default (``MISSING``) unless no shipped file states it (``endpoint``, ``embedded``); a library caller starts
+from ``factory.load_proposer_config(name)`` and changes what it needs.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass
 from typing import Optional, Union
 
-from omegaconf import OmegaConf
+from omegaconf import MISSING, OmegaConf
 from omegaconf.errors import OmegaConfBaseException
 
 
 @dataclass
 class EmbeddedConf:
-    """The in-process model (guidance.embedded)."""
+    """The in-process model (guidance.embedded); conf/proposer/embedded.yaml states every value."""
 
-    n_threads: int = 2
-    n_ctx: int = 2048
-    prompt_lookup: bool = True  # greedy answers by prompt-lookup drafting
-    pruned_vocab: bool = True  # greedy answers from the pruned-vocabulary copy
-    key_constraint: bool = False  # after "u", only that primitive's keys
+    n_threads: int = MISSING
+    n_ctx: int = MISSING
+    prompt_lookup: bool = MISSING  # greedy answers by prompt-lookup drafting
+    pruned_vocab: bool = MISSING  # greedy answers from the pruned-vocabulary copy
+    key_constraint: bool = MISSING  # after "u", only that primitive's keys
 
 
 @dataclass
 class LLMProposerConf:
-    """Any model litellm can call: the embedded one, an OpenAI-compatible server, an API."""
+    """Any model litellm can call: the embedded one, an OpenAI-compatible server, an API. Every value comes from
+    the YAML (conf/proposer/); the two defaults here are what no shipped file states: the chat endpoint, and no
+    ``embedded`` block for a model that is not the embedded one."""
 
-    kind: str = "llm"
-    model: str = "embedded/gemma-3-270m"
+    kind: str = MISSING
+    model: str = MISSING
+    api_base: Optional[str] = MISSING
+    api_key_env: Optional[str] = MISSING  # the *name* of the variable that holds the key
+    prompt: str = MISSING  # conf/prompt/<name>.yaml
+    temperature: float = MISSING
+    max_tokens: int = MISSING
+    stop: Optional[list[str]] = MISSING
+    timeout_s: float = MISSING
+    num_retries: int = MISSING
+    response_format: Optional[str] = MISSING  # json_object | json_schema
+    max_calls: Optional[int] = MISSING  # call budget per run
+    max_cost_usd: Optional[float] = MISSING  # cost budget per run
+    cache: bool = MISSING
     endpoint: str = "chat"  # chat | text (text-completion endpoints, base models)
-    api_base: Optional[str] = None
-    api_key_env: Optional[str] = None  # the *name* of the variable that holds the key
-    prompt: str = "compact_v1"  # conf/prompt/<name>.yaml
-    temperature: float = 0.0
-    max_tokens: int = 64
-    stop: Optional[list[str]] = None
-    timeout_s: float = 30.0
-    num_retries: int = 2
-    response_format: Optional[str] = None  # json_object | json_schema
-    max_calls: Optional[int] = None  # call budget per run
-    max_cost_usd: Optional[float] = None  # cost budget per run
-    cache: bool = True
-    embedded: EmbeddedConf = field(default_factory=EmbeddedConf)
+    embedded: Optional[EmbeddedConf] = None
 
 
 @dataclass
 class HeuristicProposerConf:
-    kind: str = "heuristic"
+    kind: str = MISSING
 
 
 @dataclass
 class RandomProposerConf:
-    kind: str = "random"
-    seed: int = 0  # added to the run's seed
+    kind: str = MISSING
+    seed: int = MISSING  # added to the run's seed
 
 
 KINDS = {"llm": LLMProposerConf, "heuristic": HeuristicProposerConf, "random": RandomProposerConf}

@@ -38,9 +38,10 @@ _registered: dict[EmbeddedOptions, EmbeddedLlama] = {}
 _lock = threading.Lock()
 
 
-def make_handler(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = True, seed: int = 0,
-                 pruned_vocab: bool = True, key_constraint: bool = False) -> EmbeddedLlama:
-    """A new provider instance (its model loads on first use)."""
+def make_handler(*, n_threads: int, n_ctx: int, prompt_lookup: bool, seed: int, pruned_vocab: bool,
+                 key_constraint: bool) -> EmbeddedLlama:
+    """A new provider instance (its model loads on first use). Every option is stated: their values live in
+    conf/proposer/embedded.yaml alone."""
     return EmbeddedLlama(EmbeddedOptions(n_threads, n_ctx, prompt_lookup, seed, pruned_vocab, key_constraint))
 
 
@@ -52,8 +53,8 @@ def _close_all() -> None:
 atexit.register(_close_all)
 
 
-def register(n_threads: int = 2, n_ctx: int = 2048, prompt_lookup: bool = True, seed: int = 0,
-             pruned_vocab: bool = True, key_constraint: bool = False) -> EmbeddedLlama:
+def register(*, n_threads: int, n_ctx: int, prompt_lookup: bool, seed: int, pruned_vocab: bool,
+             key_constraint: bool) -> EmbeddedLlama:
     """Register the provider with litellm (idempotent per configuration); local models cost 0."""
     litellm = import_litellm()
     key = EmbeddedOptions(n_threads, n_ctx, prompt_lookup, seed, pruned_vocab, key_constraint)

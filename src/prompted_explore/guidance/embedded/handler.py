@@ -25,12 +25,12 @@ MODEL = "gemma-3-270m"
 class EmbeddedOptions:
     """The proposer config's ``embedded:`` block (conf/proposer/embedded.yaml says what each does)."""
 
-    n_threads: int = 2
-    n_ctx: int = 2048
-    prompt_lookup: bool = True
-    seed: int = 0
-    pruned_vocab: bool = True
-    key_constraint: bool = False
+    n_threads: int
+    n_ctx: int
+    prompt_lookup: bool
+    seed: int
+    pruned_vocab: bool
+    key_constraint: bool
 
 
 class EmbeddedLlama(CustomLLM):
