@@ -131,3 +131,14 @@ def test_resume_cuts_the_proposal_records_written_after_the_checkpoint_and_keeps
     assert tail.name == "proposals.jsonl.after-checkpoint-1"
     log.write_text(before + after)
     assert rewind_proposals(tmp_path / "checkpoint").name == "proposals.jsonl.after-checkpoint-2"  # never overwrites
+
+
+def test_where_to_look_names_the_folder_and_the_run_and_survives_a_store_that_is_gone(recorder, monkeypatch):
+    text = recorder.where_to_look("sqlite:///x.db")
+    assert f"run folder:  {recorder.out}" in text and f"/runs/{recorder.run_id}" in text and "mlflow ui" in text
+
+    def gone(*a, **k):
+        raise ConnectionError("server gone")
+
+    monkeypatch.setattr(recorder.client, "get_run", gone)
+    assert f"run {recorder.run_id}" in recorder.where_to_look("http://127.0.0.1:9")

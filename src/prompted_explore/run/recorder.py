@@ -116,8 +116,10 @@ class RunRecorder:
 
     def where_to_look(self, tracking_uri: str) -> str:
         """What a newcomer reads at the end of ``make train``: the run folder, its GIF, the MLflow run's page."""
-        exp = self.client.get_run(self.run_id).info.experiment_id
-        page = f"#/experiments/{exp}/runs/{self.run_id}"
+        try:  # the run is over: a server gone by now must not turn a finished run into a failure
+            page = f"#/experiments/{self.client.get_run(self.run_id).info.experiment_id}/runs/{self.run_id}"
+        except Exception:  # noqa: BLE001
+            page = f"(run {self.run_id}; the store did not answer for its page)"
         if is_server(tracking_uri):
             link = f"{masked_uri(tracking_uri).rstrip('/')}/{page}"
         else:
