@@ -21,6 +21,7 @@ import time
 
 import numpy as np
 
+from prompted_explore.core.env_settings import env_settings
 from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.envs.scene import LEVELS
 
@@ -46,8 +47,9 @@ def main() -> None:
     ap.add_argument("--primitives", type=int, default=60)
     ap.add_argument("--repeats", type=int, default=5)
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--env", default="push_grasp", help="a conf/env/ environment: push_grasp (the training default); figures recorded before 2026-12-17 used push_grasp_world, the then-bare PushGraspEnv()")
     args = ap.parse_args()
-    env = PushGraspEnv()
+    env = PushGraspEnv(config=env_settings(args.env))
     run(env, "low", 5, 0)  # warm-up
     result: dict = {"levels": {}, "primitives": args.primitives, "repeats": args.repeats,
                     "machine": f"{platform.processor() or platform.machine()} / {os.cpu_count()} cores"}

@@ -33,6 +33,7 @@ import time
 
 import numpy as np
 
+from prompted_explore.core.env_settings import env_settings
 from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.envs.scene import LEVELS
 from prompted_explore.guidance.embedded import flatten, model_path
@@ -47,10 +48,10 @@ POLICIES = {
 }
 
 
-def scene_prompts(per_level: int, template: str) -> tuple[list[str], str]:
+def scene_prompts(per_level: int, template: str, env_name: str) -> tuple[list[str], str]:
     """The prompts, and the static prefix they share (the text before the last user message)."""
     tpl = PromptTemplate.load(template)
-    env = PushGraspEnv()
+    env = PushGraspEnv(config=env_settings(env_name))
     prompts, statics = [], set()
     for li, level in enumerate(LEVELS):
         for i in range(per_level):
@@ -70,11 +71,12 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--template", default="compact_v1")
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--env", default="push_grasp", help="a conf/env/ environment: push_grasp (the training default); figures recorded before 2026-12-17 used push_grasp_world, the then-bare PushGraspEnv()")
     args = ap.parse_args()
 
     from llama_cpp import Llama
 
-    prompts, static = scene_prompts(args.per_level, args.template)
+    prompts, static = scene_prompts(args.per_level, args.template, args.env)
     kw = dict(n_ctx=2048, n_threads=args.threads, n_threads_batch=args.threads, n_batch=512, seed=0, verbose=False)
     llm = Llama(model_path=str(model_path()), **kw)
     gens = {name: LookupGenerator(llm, **pol) for name, pol in POLICIES.items()}

@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 
 from prompted_explore.envs.scene import LEVELS, SceneSampler, save_scene
+from prompted_explore.envs.settings import default_env_config
 
 
 def main() -> None:
@@ -24,7 +25,8 @@ def main() -> None:
     ap.add_argument("--per-level", type=int, default=12)
     ap.add_argument("--seed", type=int, default=2026)
     args = ap.parse_args()
-    sampler = SceneSampler()
+    env = default_env_config()  # the sampler's ranges and jaw geometry: conf/env/push_grasp.yaml
+    sampler = SceneSampler(env.sampler, env.occlusion)
     for li, level in enumerate(LEVELS):
         rng = np.random.default_rng([args.seed, li])
         folder = args.out / level

@@ -38,6 +38,7 @@ from collections import defaultdict
 from datetime import date
 from pathlib import Path
 
+from prompted_explore.core.env_settings import env_settings  # noqa: E402
 from prompted_explore.core.run_environment import write_meta  # noqa: E402
 from prompted_explore.envs.env import PushGraspEnv  # noqa: E402
 from prompted_explore.envs.scene import LEVELS  # noqa: E402
@@ -114,8 +115,8 @@ def instrument(timer: Timer, proposer) -> None:
     lookup_decoding.LookupGenerator.generate = with_tokenize
 
 
-def abstractions(per_level: int) -> list[dict]:
-    env = PushGraspEnv()
+def abstractions(per_level: int, env_name: str) -> list[dict]:
+    env = PushGraspEnv(config=env_settings(env_name))
     out = []
     for li, level in enumerate(LEVELS):
         for i in range(per_level):
@@ -159,6 +160,7 @@ def main() -> None:
     ap.add_argument("--per-level", type=int, default=10)
     ap.add_argument("--threads", type=int, default=1, help="the embedded model's threads (a 2-job sweep job: 1)")
     ap.add_argument("--out", type=Path, default=ROOT / "experiments" / "results" / "proposer" / f"profile_{date.today()}")
+    ap.add_argument("--env", default="push_grasp", help="a conf/env/ environment: push_grasp (the training default); figures recorded before 2026-12-17 used push_grasp_world, the then-bare PushGraspEnv()")
     args = ap.parse_args()
     import tempfile
 
@@ -166,7 +168,7 @@ def main() -> None:
 
     conf = OmegaConf.to_container(OmegaConf.load(ROOT / "conf" / "proposer" / "embedded.yaml"), resolve=True)
     conf["embedded"]["n_threads"] = args.threads
-    scenes = abstractions(args.per_level)
+    scenes = abstractions(args.per_level, args.env)
     t0 = time.time()
     with tempfile.TemporaryDirectory() as tmp:
         proposer = build_proposer(conf, Path(tmp), seed=0, cache_path=Path(tmp) / "cache.sqlite")

@@ -9,6 +9,7 @@ physical checks of tests/test_physics.py hold in both (seeded counts).
 import numpy as np
 import pytest
 
+from first_setting import first_setting
 from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.envs.primitive_schema import GRASP
 from prompted_explore.evaluation.policies import heuristic_policy
@@ -17,7 +18,7 @@ N = 12
 
 
 def _env(mode: str) -> PushGraspEnv:
-    return PushGraspEnv(config={"action": {"frame": "target"}, "motion": {"blocked_grasp": mode}})
+    return PushGraspEnv(config=first_setting(action={"frame": "target"}, motion={"blocked_grasp": mode}))
 
 
 @pytest.fixture(scope="module")

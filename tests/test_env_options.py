@@ -7,7 +7,8 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from prompted_explore.envs.action_frame import ActionFrame, ActionFrameConfig, TargetPose
+from first_setting import FIRST_SETTING, action_config, first_setting
+from prompted_explore.envs.action_frame import ActionFrame, TargetPose
 from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.envs.observation import (
     OBS_DIM,
@@ -21,7 +22,8 @@ from prompted_explore.evaluation.policies import heuristic_policy
 from prompted_explore.guidance.heuristic import heuristic_primitive
 
 N = 20
-CALIBRATED = {"action": {"frame": "target"}, "observation": {"scaling": "none"}}
+# the first calibrated change: the first setting (tests/first_setting.py) with target-frame actions
+CALIBRATED = first_setting(action={"frame": "target"}, observation={"scaling": "none"})
 
 
 @pytest.fixture(scope="module")
@@ -40,7 +42,7 @@ def _centred_grasp(z: float = 0.025) -> np.ndarray:
 
 @pytest.mark.parametrize("push_direction", ["world", "bearing"])
 def test_target_frame_round_trip_and_origin(push_direction):
-    frame = ActionFrame(ActionFrameConfig(frame="target", push_direction=push_direction))
+    frame = ActionFrame(action_config(frame="target", push_direction=push_direction))
     pose = TargetPose(0.66, -0.05, 0.3)
     rng = np.random.default_rng(0)
     for _ in range(200):
@@ -60,12 +62,12 @@ def test_target_frame_round_trip_and_origin(push_direction):
     with pytest.raises(ValueError, match="NaN or inf"):
         frame.to_primitive(np.full(9, np.nan), pose)
     with pytest.raises(ValueError, match="action.frame"):
-        ActionFrameConfig(frame="camera")
+        action_config(frame="camera")
 
 
 @pytest.mark.parametrize("scaling", ["affine", "affine_target"])
 def test_scaling_is_inverted_and_keeps_absent_rows_zero(scaling):
-    env, world = PushGraspEnv(config={"observation": {"scaling": scaling}}), PushGraspEnv()
+    env, world = PushGraspEnv(config=first_setting(observation={"scaling": scaling})), PushGraspEnv(config=FIRST_SETTING)
     obs, _ = env.reset(seed=3, options={"occlusion": "high"})
     metres, _ = world.reset(seed=3, options={"occlusion": "high"})
     assert np.allclose(unscale_observation(obs, scaling), metres, atol=1e-5)
@@ -81,7 +83,7 @@ def test_scaling_is_inverted_and_keeps_absent_rows_zero(scaling):
     env.close()
     world.close()
     with pytest.raises(ValueError, match="observation.scaling"):
-        PushGraspEnv(config={"observation": {"scaling": "zscore"}})
+        PushGraspEnv(config=first_setting(observation={"scaling": "zscore"}))
 
 
 def test_offset_zero_grasp_in_low_scenes_holds(tenv):
@@ -103,7 +105,7 @@ def test_direct_grasp_in_a_high_pocket_fails_in_the_target_frame(tenv):
 def test_heuristic_through_the_target_frame_matches_the_world_frame(tenv):
     """encode_primitive writes a world primitive in the env's frame: the heuristic's push-then-grasp
     succeeds as often as in the world frame, episode for episode."""
-    world = PushGraspEnv()
+    world = PushGraspEnv(config=FIRST_SETTING)
     policies = {"target": heuristic_policy(tenv.encode_primitive), "world": heuristic_policy()}
     wins = {"target": 0, "world": 0}
     for i in range(10):
@@ -153,7 +155,7 @@ def test_scene_cli_evaluates_in_the_given_env(tmp_path, capsys):
     run_cfg = tmp_path / "config.yaml"
     run_cfg.write_text(yaml.safe_dump({"env": CALIBRATED, "seed": 0}))
     world_cfg = tmp_path / "world_env.yaml"
-    world_cfg.write_text(yaml.safe_dump({"action": {"frame": "world"}, "observation": {"scaling": "none"}}))
+    world_cfg.write_text(yaml.safe_dump(FIRST_SETTING))
     results = {}
     for name, extra in (("target", ["--env-config", str(run_cfg)]), ("world", ["--env-config", str(world_cfg)])):
         assert main(["--scenes", scenes, "--policy", "heuristic", "--json", *extra]) == 0
@@ -165,7 +167,7 @@ def test_scene_cli_evaluates_in_the_given_env(tmp_path, capsys):
         main(["--scenes", scenes, "--policy", "heuristic", "--env-config", str(broken)])
 
 
-SIDES = {**CALIBRATED, "observation": {"scaling": "none", "sides": True}, "motion": {"blocked_grasp": "abort"}}
+SIDES = first_setting(action={"frame": "target"}, observation={"scaling": "none", "sides": True}, motion={"blocked_grasp": "abort"})
 
 
 @pytest.fixture(scope="module")
@@ -179,7 +181,7 @@ def test_side_rows_are_the_abstractions_sides_and_follow_a_clearing_push(senv):
     """observation.sides appends what the abstraction tells the LLM: gaps / 0.2 m and blocked flags per
     side, normals in the world. The base layout is unchanged, and after the heuristic's clearing push the
     rows report the side the push freed."""
-    base = PushGraspEnv(config={**CALIBRATED, "motion": {"blocked_grasp": "abort"}})
+    base = PushGraspEnv(config=first_setting(action={"frame": "target"}, motion={"blocked_grasp": "abort"}))
     freed = 0
     for i in range(10):
         obs, info = senv.reset(seed=1000 + i, options={"occlusion": "high"})
@@ -224,7 +226,7 @@ def test_sides_keep_the_physical_checks_and_determinism(senv):
 def test_polar_push_frame_round_trip_and_conventions():
     """push_start=polar: head 0 starts on the target's own +x side, the distance head spans polar_distance,
     direction head 0 aims at the target's centre; the mapping inverts; contradictory settings are refused."""
-    frame = ActionFrame(ActionFrameConfig(frame="target", push_start="polar"))
+    frame = ActionFrame(action_config(frame="target", push_start="polar"))
     pose = TargetPose(0.66, -0.05, 0.3)
     rng = np.random.default_rng(1)
     inverted = 0
@@ -244,15 +246,15 @@ def test_polar_push_frame_round_trip_and_conventions():
     assert math.remainder(push.params["direction"] - (0.3 + math.pi), 2 * math.pi) == pytest.approx(0.0, abs=1e-6)
     head[7] = 1.0  # the edge of the deviation band: 30 degrees off the bearing
     off = frame.to_primitive(head, pose)
-    assert math.remainder(off.params["direction"] - (0.3 + math.pi), 2 * math.pi) == pytest.approx(math.pi / 6, abs=1e-6)
+    assert math.remainder(off.params["direction"] - (0.3 + math.pi), 2 * math.pi) == pytest.approx(frame.cfg.polar_deviation, abs=1e-6)
     sideways = Primitive("push", {"x": push.params["x"], "y": push.params["y"], "direction": 0.3 + math.pi / 2, "length": 0.05})
     assert frame.to_action(sideways, pose)[7] == pytest.approx(-1.0)  # beyond the band: projected onto its edge
     with pytest.raises(ValueError, match="push_start"):
-        ActionFrameConfig(frame="target", push_start="spiral")
+        action_config(frame="target", push_start="spiral")
     with pytest.raises(ValueError, match="push_direction"):
-        ActionFrameConfig(frame="target", push_start="polar", push_direction="bearing")
+        action_config(frame="target", push_start="polar", push_direction="bearing")
     with pytest.raises(ValueError, match="polar_distance"):
-        ActionFrameConfig(frame="target", push_start="polar", polar_distance=(0.1, 0.05))
+        action_config(frame="target", push_start="polar", polar_distance=(0.1, 0.05))
 
 
 def test_polar_frame_keeps_the_physical_checks():

@@ -9,7 +9,6 @@ import yaml
 from prompted_explore.envs.scene import (
     LEVELS,
     Block,
-    OcclusionConfig,
     Scene,
     SceneFileError,
     SceneSampler,
@@ -20,9 +19,12 @@ from prompted_explore.envs.scene import (
     scene_from_dict,
     scene_occlusion,
 )
+from prompted_explore.envs.settings import default_env_config
 
 SCENES = Path(__file__).resolve().parents[1] / "experiments" / "scenes"
 
+
+DEFAULTS = default_env_config()  # conf/env/push_grasp.yaml
 
 def _target(**kw):
     d = {"size": [0.05, 0.05, 0.05], "position": [0.65, 0.0], "yaw": 0.0, "target": True}
@@ -36,7 +38,7 @@ def _scene(*blocks):
 
 @pytest.mark.parametrize("level", LEVELS)
 def test_sampler_produces_requested_level(level):
-    sampler = SceneSampler()
+    sampler = SceneSampler(DEFAULTS.sampler, DEFAULTS.occlusion)
     rng = np.random.default_rng(7)
     for _ in range(15):
         scene = sampler.sample(rng, level)
@@ -45,14 +47,14 @@ def test_sampler_produces_requested_level(level):
 
 
 def test_sampler_is_seeded():
-    a = SceneSampler().sample(np.random.default_rng(3))
-    b = SceneSampler().sample(np.random.default_rng(3))
+    a = SceneSampler(DEFAULTS.sampler, DEFAULTS.occlusion).sample(np.random.default_rng(3))
+    b = SceneSampler(DEFAULTS.sampler, DEFAULTS.occlusion).sample(np.random.default_rng(3))
     assert a == b
 
 
 def test_blocked_side_geometry():
     t = Block((0.05, 0.05, 0.05), (0.65, 0.0), 0.0, True)
-    occ = OcclusionConfig()
+    occ = DEFAULTS.occlusion
     near = Block((0.03, 0.06, 0.05), (0.65 + 0.025 + 0.01 + 0.015, 0.0), 0.0)  # 1 cm from +x face
     far = Block((0.03, 0.06, 0.05), (0.65 + 0.025 + 0.06 + 0.015, 0.0), 0.0)  # 6 cm from +x face
     assert blocked_sides(t, [near], occ) == [True, False, False, False]
@@ -62,7 +64,7 @@ def test_blocked_side_geometry():
 
 
 def test_file_round_trip(tmp_path):
-    scene = SceneSampler().sample(np.random.default_rng(1), "high", name="x")
+    scene = SceneSampler(DEFAULTS.sampler, DEFAULTS.occlusion).sample(np.random.default_rng(1), "high", name="x")
     for suffix in (".yaml", ".json"):
         path = tmp_path / f"s{suffix}"
         save_scene(scene, path)

@@ -2,6 +2,7 @@
 
 import pytest
 
+from first_setting import FIRST_SETTING
 from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.envs.primitive_schema import Primitive, primitive_to_action
 from prompted_explore.shaping import PushFirstConfig, PushFirstShaping, shaped_reward
@@ -43,7 +44,7 @@ def test_eq1_hand_computed(args, expected):
 
 
 def test_wrapper_counts_per_episode_and_resets():
-    env = PushFirstShaping(PushGraspEnv(max_primitives=5), CFG)
+    env = PushFirstShaping(PushGraspEnv(config=FIRST_SETTING, max_primitives=5), CFG)
     air_push = primitive_to_action(Primitive("push", {"x": 0.55, "y": -0.2, "direction": 3.0, "length": 0.02}))
     env.reset(seed=0)
     r = [env.step(air_push)[1] for _ in range(3)]
@@ -81,7 +82,7 @@ def test_unblocking_bonus_in_the_env_follows_the_scene():
     from prompted_explore.guidance.heuristic import heuristic_primitive
 
     goal = config(lambda_0=0.2, tau_cut=3, n_push=1, push_bonus="unblocking")
-    env = PushFirstShaping(PushGraspEnv(motion={"blocked_grasp": "abort"}), goal)
+    env = PushFirstShaping(PushGraspEnv(config=FIRST_SETTING, motion={"blocked_grasp": "abort"}), goal)
     paid = freed = 0
     for i in range(8):
         _, info = env.reset(seed=1000 + i, options={"occlusion": "high"})

@@ -7,6 +7,7 @@ from pathlib import Path
 import pytest
 from omegaconf import OmegaConf
 
+from first_setting import FIRST_SETTING
 from prompted_explore.core.config_compose import compose_train, with_paths
 from prompted_explore.core.project import CONF
 
@@ -154,7 +155,7 @@ def test_gate_reward_is_potential_based():
             a[5:9] = [-1.0, -1.0, 1.0, -1.0]
             return a, None
 
-    env = GateEnv(PushGraspEnv(max_primitives=3), FixedLowLevel(), _gate(k_prog=1.0, gamma=0.9, k_grasp=0.1))
+    env = GateEnv(PushGraspEnv(config=FIRST_SETTING, max_primitives=3), FixedLowLevel(), _gate(k_prog=1.0, gamma=0.9, k_grasp=0.1))
     env.reset(seed=0, options={"occlusion": "low"})
     _, r, *_ = env.step(0)  # push: the target stays free, Phi = 1 -> 1 * (0.9 * 1 - 1) = -0.1
     assert r == pytest.approx(-0.1, abs=1e-6)
@@ -196,7 +197,7 @@ def test_an_untrained_gate_with_the_mode_prior_follows_the_low_levels_mode(prior
     from prompted_explore.agents.ppo_gate import GateEnv, GatePolicy, ModePriorPolicy, with_mode
     from prompted_explore.envs.env import PushGraspEnv
 
-    env = GateEnv(PushGraspEnv(max_primitives=3), _ModeLowLevel(), _gate(mode_prior=prior))
+    env = GateEnv(PushGraspEnv(config=FIRST_SETTING, max_primitives=3), _ModeLowLevel(), _gate(mode_prior=prior))
     obs, _ = env.reset(seed=0, options={"occlusion": "low"})
     assert env.observation_space.shape[0] == obs.shape[0] == env.env.observation_space.shape[0] + 1
     gate = PPO(ModePriorPolicy, env, seed=0, device="cpu", n_steps=8, batch_size=8,
@@ -211,7 +212,7 @@ def test_an_untrained_gate_with_the_mode_prior_follows_the_low_levels_mode(prior
         p_follow = float(dist.distribution.probs[0, want].detach())
         assert p_follow == pytest.approx(prior, abs=0.02)  # f(s) starts near 0 (SB3's output gain 0.01)
     # the uniform gate (mode_prior None) sees no mode feature and starts at p ~ 0.5
-    env_u = GateEnv(PushGraspEnv(max_primitives=3), _ModeLowLevel(), _gate())
+    env_u = GateEnv(PushGraspEnv(config=FIRST_SETTING, max_primitives=3), _ModeLowLevel(), _gate())
     env_u.reset(seed=0, options={"occlusion": "low"})
     gate_u = PPO("MlpPolicy", env_u, seed=0, device="cpu", n_steps=8, batch_size=8)
     probs = gate_u.policy.get_distribution(th.as_tensor(obs[:-1])[None]).distribution.probs.detach()
@@ -240,14 +241,14 @@ def test_a_relative_grasp_rate_target_is_the_low_levels_own_rate():
             return a, None
 
     cfg = _gate(target_grasp_rate=None, dual_lr=0.1, mode_prior=0.9)
-    follow = GateEnv(PushGraspEnv(max_primitives=3), PushingLowLevel(), cfg)
+    follow = GateEnv(PushGraspEnv(config=FIRST_SETTING, max_primitives=3), PushingLowLevel(), cfg)
     follow.reset(seed=0, options={"occlusion": "low"})
     done = False
     while not done:  # the gate follows: three pushes, as the low level would
         _, _, term, trunc, _ = follow.step(0)
         done = term or trunc
     assert follow.dual.value == 0.0
-    overrule = GateEnv(PushGraspEnv(max_primitives=3), PushingLowLevel(), cfg)
+    overrule = GateEnv(PushGraspEnv(config=FIRST_SETTING, max_primitives=3), PushingLowLevel(), cfg)
     overrule.reset(seed=0, options={"occlusion": "high"})
     done, n = False, 0
     while not done:  # the gate grasps where the low level would push

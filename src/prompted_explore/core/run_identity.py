@@ -32,6 +32,24 @@ from prompted_explore.core.run_files import CHECKPOINT, CHECKPOINT_OLD, IDENTITY
 VOLATILE = ("paths", "logger", "resume", "hydra", "run_name")
 IDENTITY_FILE = IDENTITY
 PROPOSER_PREFIX = {"llm": "llm_", "heuristic": "heuristic_", "random": "random_"}
+# Environment settings that were the env dataclasses' own defaults, not in cfg.env, until 2026-12-17, when every
+# value moved into conf/env/push_grasp.yaml (core/env_settings). A run that keeps one of them at this value hashes
+# as it did then, so every stored run keeps its config hash; a run that changes one hashes with it. Frozen: a later
+# change of a default in the YAML is a new value, and hashes with it.
+IMPLICIT_ENV_UNTIL_2026_12_17 = {
+    "sim": {"gravity": -9.81, "gui": False, "table_x": [0.2, 0.95], "table_y": [-0.45, 0.45]},
+    "robot": {"finger_open": 0.24, "finger_closed": 0.0, "finger_force": 8.0, "tip_force": 4.0, "arm_force": 300.0,
+              "position_gain": 0.25, "max_joint_velocity": 2.0, "tool_above_tips": 0.015, "waypoint_spacing": 0.015},
+    "sampler": {"target_size": [0.045, 0.055], "target_x": [0.625, 0.675], "target_y": [-0.08, 0.08],
+                "neighbour_gap": [0.004, 0.015], "neighbour_thickness": [0.03, 0.045],
+                "neighbour_overhang": [0.008, 0.018], "block_height": [0.04, 0.06],
+                "neighbour_extra_height": [0.006, 0.015], "distractors": [1, 3]},
+    "occlusion": {"jaw_open_gap": 0.09, "finger_thickness": 0.02},
+    "motion": {"descend_speed": 0.5, "lift_speed": 0.8, "push_speed": 0.35, "approach_clearance": 0.008,
+               "push_height": 0.025, "lift_height": 0.1, "close_steps": 24, "release_steps": 12, "settle_speed": 0.02},
+    "render_width": 320,
+    "render_height": 240,
+}
 
 
 def is_guided(guidance) -> bool:
@@ -52,12 +70,41 @@ def identity(cfg: DictConfig) -> dict:
     guidance = data.get("guidance") or {}
     if not is_guided(guidance):
         data.pop("proposer", None)  # never called: a proposer setting does not make another unguided run
+    if isinstance(data.get("env"), dict):
+        data["env"] = without_implicit_env(data["env"])
     if (data.get("eval_set") or {}).get("name") == "tuned":
         data.pop("eval_set")  # the set every run before conf/eval_set/ used: their hashes stay as they were
     gate = data.get("gate") or {}
     if gate.get("enabled") is False:  # never used: a gate term does not make another run without the gate
         data["gate"] = {"name": gate.get("name"), "enabled": False}
     return data
+
+
+def without_implicit_env(env: dict) -> dict:
+    """``env`` less the settings at their pre-2026-12-17 implicit values (IMPLICIT_ENV_UNTIL_2026_12_17); a group
+    left empty goes, as it was absent then."""
+    out = dict(env)
+    for key, implicit in IMPLICIT_ENV_UNTIL_2026_12_17.items():
+        if key not in out:
+            continue
+        if not isinstance(implicit, dict):
+            if out[key] == implicit:
+                del out[key]
+            continue
+        if not isinstance(out[key], dict):
+            continue
+        group = {k: v for k, v in out[key].items() if not (k in implicit and _same(v, implicit[k]))}
+        if group:
+            out[key] = group
+        else:
+            del out[key]
+    return out
+
+
+def _same(value, implicit) -> bool:
+    if isinstance(value, (list, tuple)) and isinstance(implicit, list):
+        return list(value) == implicit
+    return type(value) is type(implicit) and value == implicit
 
 
 def hash_identity(data: dict) -> str:

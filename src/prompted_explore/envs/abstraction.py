@@ -15,6 +15,7 @@ from prompted_explore.envs.scene import (
     Block,
     OcclusionConfig,
     blocked_sides,
+    default_occlusion,
     free_axes,
     occlusion_level,
     side_gaps,
@@ -37,7 +38,7 @@ def scene_abstraction(
     occ: OcclusionConfig | None = None,
 ) -> dict:
     """``blocks`` holds the live state of every block (None for blocks removed from the table)."""
-    occ = occ or OcclusionConfig()
+    occ = occ or default_occlusion()
     target = blocks[target_index]
     present = [(i, b) for i, b in enumerate(blocks) if b is not None]
     others = [b for i, b in present if i != target_index]

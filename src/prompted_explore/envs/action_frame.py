@@ -66,13 +66,13 @@ class TargetPose:
 
 @dataclass(frozen=True)
 class ActionFrameConfig:
-    frame: FrameKind = "world"
-    grasp_radius: float = 0.04  # m: grasp centre offsets from the target's centre
-    push_radius: float = 0.12   # m: push start offsets from the target's centre
-    push_direction: PushDirection = "world"  # target frame: the direction head is a world angle or a bearing
-    push_start: PushStart = "offset"  # target frame: push start as x, y offsets, or polar around the target
-    polar_distance: tuple[float, float] = (0.05, 0.15)  # m: push-start distance range (polar)
-    polar_deviation: float = math.pi / 6  # rad: direction band around the bearing to the target (polar)
+    frame: FrameKind
+    grasp_radius: float  # m: grasp centre offsets from the target's centre
+    push_radius: float  # m: push start offsets from the target's centre
+    push_direction: PushDirection  # target frame: the direction head is a world angle or a bearing
+    push_start: PushStart  # target frame: push start as x, y offsets, or polar around the target
+    polar_distance: tuple[float, float]  # m: push-start distance range (polar)
+    polar_deviation: float  # rad: direction band around the bearing to the target (polar)
 
     def __post_init__(self) -> None:
         if self.push_start not in ("offset", "polar"):
@@ -95,8 +95,8 @@ class ActionFrameConfig:
 class ActionFrame:
     """Maps raw actions to world primitives and back, in the configured frame."""
 
-    def __init__(self, config: ActionFrameConfig | None = None) -> None:
-        self.cfg = config or ActionFrameConfig()
+    def __init__(self, config: ActionFrameConfig) -> None:
+        self.cfg = config
 
     @property
     def relative(self) -> bool:

@@ -9,7 +9,6 @@ from __future__ import annotations
 
 import math
 from collections import deque
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -18,13 +17,12 @@ import numpy as np
 import pybullet as p
 
 from prompted_explore.envs.abstraction import scene_abstraction
-from prompted_explore.envs.action_frame import ActionFrame, ActionFrameConfig, TargetPose
+from prompted_explore.envs.action_frame import ActionFrame, TargetPose
 from prompted_explore.envs.observation import (
     HISTORY,
     MAX_BLOCKS,
     OBS_HIGH,
     OBS_LOW,
-    SCALINGS,
     ActionRecord,
     encode_observation,
     encode_sides,
@@ -32,12 +30,10 @@ from prompted_explore.envs.observation import (
     scale_observation,
 )
 from prompted_explore.envs.primitive_schema import ACTION_DIM, Primitive
-from prompted_explore.envs.primitives import MotionConfig, PrimitiveExecutor
-from prompted_explore.envs.robot import KukaWsg50, RobotConfig
+from prompted_explore.envs.primitives import PrimitiveExecutor
+from prompted_explore.envs.robot import KukaWsg50
 from prompted_explore.envs.scene import (
     Block,
-    OcclusionConfig,
-    SamplerConfig,
     Scene,
     SceneSampler,
     blocked_sides,
@@ -46,74 +42,14 @@ from prompted_explore.envs.scene import (
     scene_occlusion,
     side_gaps,
 )
-from prompted_explore.envs.sim import SimConfig, Simulator
-from prompted_explore.envs.task import PushGraspTask, TaskConfig
+from prompted_explore.envs.settings import EnvConfig, ObservationConfig, build_env_config
+from prompted_explore.envs.sim import Simulator
+from prompted_explore.envs.task import PushGraspTask
+
+__all__ = ["EnvConfig", "ObservationConfig", "PushGraspEnv"]
 
 HOME = np.array([0.65, 0.0, 0.25])
 PARKING_Z = -1.0
-
-
-@dataclass(frozen=True)
-class ObservationConfig:
-    scaling: str = "none"  # none | affine | affine_target (observation.scale_observation)
-    sides: bool = False    # append the target's side gaps / blocked flags (observation.encode_sides)
-
-    def __post_init__(self) -> None:
-        if self.scaling not in SCALINGS:
-            raise ValueError(f"observation.scaling must be one of {SCALINGS}, got {self.scaling!r}")
-
-
-@dataclass
-class EnvConfig:
-    """Every knob of the environment, grouped by the module that uses it."""
-
-    sim: SimConfig = field(default_factory=SimConfig)
-    robot: RobotConfig = field(default_factory=RobotConfig)
-    motion: MotionConfig = field(default_factory=MotionConfig)
-    task: TaskConfig = field(default_factory=TaskConfig)
-    sampler: SamplerConfig = field(default_factory=SamplerConfig)
-    occlusion: OcclusionConfig = field(default_factory=OcclusionConfig)
-    action: ActionFrameConfig = field(default_factory=ActionFrameConfig)
-    observation: ObservationConfig = field(default_factory=ObservationConfig)
-    scene_files: tuple[str, ...] = ()  # files or directories; when given, episodes draw from them
-    render_width: int = 320
-    render_height: int = 240
-
-
-def _build_config(config: EnvConfig | dict | None, overrides: dict) -> EnvConfig:
-    if isinstance(config, EnvConfig):
-        cfg = config
-    else:
-        cfg = EnvConfig()
-        for group, values in {**(config or {})}.items():
-            _apply(cfg, group, values)
-    for key, value in overrides.items():
-        _apply(cfg, key, value)
-    return cfg
-
-
-def _apply(cfg: EnvConfig, key: str, value: Any) -> None:
-    """Apply ``group={...}`` or a shortcut (``max_primitives``, ``occlusion_mix``, ``scene_files``)."""
-    from dataclasses import replace
-
-    if key in ("sim", "robot", "motion", "task", "sampler", "occlusion", "action", "observation") and isinstance(value, dict):
-        current = getattr(cfg, key)
-        fields = set(current.__dataclass_fields__)
-        unknown = set(value) - fields
-        if unknown:
-            raise ValueError(f"unknown {key} option(s) {sorted(unknown)}; known: {sorted(fields)}")
-        conv = {k: tuple(v) if isinstance(v, list) else v for k, v in value.items()}
-        setattr(cfg, key, replace(current, **conv))
-    elif key == "max_primitives":
-        cfg.task = replace(cfg.task, max_primitives=int(value))
-    elif key == "occlusion_mix":
-        cfg.sampler = replace(cfg.sampler, mix=dict(value))
-    elif key == "scene_files":
-        cfg.scene_files = tuple([value] if isinstance(value, (str, Path)) else value)
-    elif key in ("render_width", "render_height"):
-        setattr(cfg, key, int(value))
-    else:
-        raise ValueError(f"unknown environment option '{key}'")
 
 
 class PushGraspEnv(gym.Env):
@@ -124,7 +60,7 @@ class PushGraspEnv(gym.Env):
         if render_mode not in (None, "rgb_array", "human"):
             raise ValueError(f"render_mode must be None, 'rgb_array' or 'human', got {render_mode!r}")
         self.render_mode = render_mode
-        self.cfg = _build_config(config, overrides)
+        self.cfg = build_env_config(config, overrides)  # conf/env/push_grasp.yaml under the caller's settings
         if render_mode == "human":
             from dataclasses import replace
 

@@ -26,22 +26,22 @@ PUSHER_HALF = (0.045, 0.018)  # closed fingers' footprint (half extents along / 
 class MotionConfig:
     """Speeds (m/s), heights (m) and step budgets of the primitives."""
 
-    descend_speed: float = 0.5
-    lift_speed: float = 0.8
-    push_speed: float = 0.35
-    guard_force: float = 8.0  # N: a descent stops when the gripper presses harder than this
-    approach_clearance: float = 0.008  # fingertips start this far above the highest block below them
-    push_height: float = 0.025  # tool point height during a push (fingertips ~1 cm above the table)
-    lift_height: float = 0.10  # a grasp lifts the tool by this much
-    close_steps: int = 24
-    release_steps: int = 12
-    settle_max_steps: int = 60
-    settle_speed: float = 0.02  # m/s: below it the scene counts as settled
+    descend_speed: float
+    lift_speed: float
+    push_speed: float
+    guard_force: float  # N: a descent stops when the gripper presses harder than this
+    approach_clearance: float  # fingertips start this far above the highest block below them
+    push_height: float  # tool point height during a push (fingertips ~1 cm above the table)
+    lift_height: float  # a grasp lifts the tool by this much
+    close_steps: int
+    release_steps: int
+    settle_max_steps: int
+    settle_speed: float  # m/s: below it the scene counts as settled
     # What a grasp does when its guarded descent stops on a block above the grasp height: ``close``
     # the jaw there anyway and lift (the first setting: the fingers then drag the blocks they rest on,
     # so repeated grasps clear a pocket without a push), or ``abort`` — lift the open jaw and leave
     # the scene as it was, as a guarded controller does and as a blocked push already does.
-    blocked_grasp: str = "close"
+    blocked_grasp: str
 
     def __post_init__(self) -> None:
         if self.blocked_grasp not in BLOCKED_GRASP:
@@ -82,10 +82,10 @@ class PrimitiveOutcome:
 class PrimitiveExecutor:
     """Runs grasp/push on a robot over a set of block bodies."""
 
-    def __init__(self, robot: KukaWsg50, config: MotionConfig | None = None) -> None:
+    def __init__(self, robot: KukaWsg50, config: MotionConfig) -> None:
         self.robot = robot
         self.sim = robot.sim
-        self.cfg = config or MotionConfig()
+        self.cfg = config
 
     # -- helpers -------------------------------------------------------------------------------
     def _block_states(self, bodies: list[int]) -> list[tuple[np.ndarray, float, float]]:

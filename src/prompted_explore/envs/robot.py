@@ -32,23 +32,23 @@ REST_POSE = (0.0, 0.35, 0.0, -1.55, 0.0, 1.25, 0.0)
 class RobotConfig:
     """Gains, forces and speeds of the arm and gripper (SI units)."""
 
-    finger_open: float = 0.24  # finger joint angle of the open jaw (rad) -> ~8.8 cm between tips
-    finger_closed: float = 0.0
-    finger_force: float = 8.0  # N·m on each finger joint
-    tip_force: float = 4.0
-    arm_force: float = 300.0
-    position_gain: float = 0.25
-    max_joint_velocity: float = 2.0
-    tool_above_tips: float = 0.015  # the tool point sits this far above the fingertip ends
-    waypoint_spacing: float = 0.015  # Cartesian spacing of IK waypoints on physical moves (m)
+    finger_open: float  # finger joint angle of the open jaw (rad) -> ~8.8 cm between tips
+    finger_closed: float
+    finger_force: float  # N·m on each finger joint
+    tip_force: float
+    arm_force: float
+    position_gain: float
+    max_joint_velocity: float
+    tool_above_tips: float  # the tool point sits this far above the fingertip ends
+    waypoint_spacing: float  # Cartesian spacing of IK waypoints on physical moves (m)
 
 
 class KukaWsg50:
     """The arm, its gripper and the geometry needed to place the jaw's tool point precisely."""
 
-    def __init__(self, sim: Simulator, config: RobotConfig | None = None) -> None:
+    def __init__(self, sim: Simulator, config: RobotConfig) -> None:
         self.sim = sim
-        self.cfg = config or RobotConfig()
+        self.cfg = config
         cid = sim.client
         self.cid = cid
         self.body = p.loadSDF("kuka_iiwa/kuka_with_gripper2.sdf", physicsClientId=cid)[0]

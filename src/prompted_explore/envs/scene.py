@@ -35,7 +35,7 @@ from __future__ import annotations
 
 import json
 import math
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, replace
 from pathlib import Path
 from typing import Literal
 
@@ -43,6 +43,7 @@ import numpy as np
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator
 
+from prompted_explore.core.env_settings import default_env_settings
 from prompted_explore.envs.geometry import rect_corners, rects_overlap, to_frame, wrap_angle
 from prompted_explore.envs.primitive_schema import WORKSPACE_X, WORKSPACE_Y
 
@@ -103,11 +104,16 @@ class Scene:
 class OcclusionConfig:
     """Jaw geometry that defines "blocked" (metres). ``jaw_open_gap`` matches RobotConfig.finger_open."""
 
-    jaw_open_gap: float = 0.090
-    finger_thickness: float = 0.020
+    jaw_open_gap: float
+    finger_thickness: float
 
     def clearance(self, half_width: float) -> float:
         return max(0.0, self.jaw_open_gap / 2 + self.finger_thickness - half_width)
+
+
+def default_occlusion() -> OcclusionConfig:
+    """The jaw geometry of conf/env/push_grasp.yaml: what scene files and bare analyses are judged by."""
+    return OcclusionConfig(**default_env_settings()["occlusion"])
 
 
 # -- occlusion analysis ----------------------------------------------------------------------------
@@ -134,7 +140,7 @@ def side_gaps(target: Block, others: list[Block] | tuple[Block, ...], horizon: f
 
 
 def blocked_sides(target: Block, others, occ: OcclusionConfig | None = None) -> list[bool]:
-    occ = occ or OcclusionConfig()
+    occ = occ or default_occlusion()
     gaps = side_gaps(target, others)
     half = (target.size[0] / 2, target.size[1] / 2)
     return [gaps[k] < occ.clearance(half[k % 2]) for k in range(4)]
@@ -308,26 +314,26 @@ def load_scene_dir(directory: str | Path) -> list[Scene]:
 class SamplerConfig:
     """Ranges of the scene sampler (metres)."""
 
-    target_size: tuple[float, float] = (0.045, 0.055)
-    target_x: tuple[float, float] = (0.625, 0.675)
-    target_y: tuple[float, float] = (-0.08, 0.08)
-    neighbour_gap: tuple[float, float] = (0.004, 0.015)  # face-to-neighbour gap of a blocking block
-    neighbour_thickness: tuple[float, float] = (0.03, 0.045)
-    neighbour_overhang: tuple[float, float] = (0.008, 0.018)  # beyond each end of the face
-    block_height: tuple[float, float] = (0.04, 0.06)
+    target_size: tuple[float, float]
+    target_x: tuple[float, float]
+    target_y: tuple[float, float]
+    neighbour_gap: tuple[float, float]  # face-to-neighbour gap of a blocking block
+    neighbour_thickness: tuple[float, float]
+    neighbour_overhang: tuple[float, float]  # beyond each end of the face
+    block_height: tuple[float, float]
     # Blocking neighbours stand this much taller than the target, so fingers that land on them
     # cannot pinch the target's top instead.
-    neighbour_extra_height: tuple[float, float] = (0.006, 0.015)
-    distractors: tuple[int, int] = (1, 3)  # extra clutter blocks that do not block the target
-    mix: dict = field(default_factory=lambda: {"low": 1 / 3, "medium": 1 / 3, "high": 1 / 3})
+    neighbour_extra_height: tuple[float, float]
+    distractors: tuple[int, int]  # extra clutter blocks that do not block the target
+    mix: dict
 
 
 class SceneSampler:
     """Draws scenes of a requested occlusion level from an explicit numpy Generator."""
 
-    def __init__(self, config: SamplerConfig | None = None, occlusion: OcclusionConfig | None = None) -> None:
-        self.cfg = config or SamplerConfig()
-        self.occ = occlusion or OcclusionConfig()
+    def __init__(self, config: SamplerConfig, occlusion: OcclusionConfig) -> None:
+        self.cfg = config
+        self.occ = occlusion
         total = sum(self.cfg.mix.values())
         if total <= 0 or any(k not in LEVELS for k in self.cfg.mix):
             raise ValueError(f"occlusion mix must weight levels {LEVELS}, got {self.cfg.mix}")

@@ -20,20 +20,20 @@ TABLE_THICKNESS = 0.04
 class SimConfig:
     """Physics settings. 10 solver iterations run ~3x faster than PyBullet's 50 and grasp just as well here."""
 
-    time_step: float = 1.0 / 240.0
-    solver_iterations: int = 10
-    gravity: float = -9.81
-    gui: bool = False
+    time_step: float
+    solver_iterations: int
+    gravity: float
+    gui: bool
     # Table top rectangle (world frame, metres). The robot base stands at the origin.
-    table_x: tuple[float, float] = (0.20, 0.95)
-    table_y: tuple[float, float] = (-0.45, 0.45)
+    table_x: tuple[float, float]
+    table_y: tuple[float, float]
 
 
 class Simulator:
     """Owns a PyBullet client: the table, stepping, and the world reset used by the env."""
 
-    def __init__(self, config: SimConfig | None = None) -> None:
-        self.config = config or SimConfig()
+    def __init__(self, config: SimConfig) -> None:
+        self.config = config
         if self.config.gui and not os.environ.get("DISPLAY"):
             raise RuntimeError(
                 "render_mode='human' opens the PyBullet GUI and needs a display (DISPLAY is unset); "

@@ -16,12 +16,10 @@ from prompted_explore.envs.primitive_schema import PUSH_X, PUSH_Y
 
 @dataclass(frozen=True)
 class TaskConfig:
-    success_height: float = 0.05  # m, target's lowest point above the table top
-    success_reward: float = 1.0
-    workspace_penalty: float = 0.1  # per block leaving the manipulable workspace
-    max_primitives: int = 10  # T_max
-    workspace_x: tuple[float, float] = PUSH_X
-    workspace_y: tuple[float, float] = PUSH_Y
+    success_height: float  # m, target's lowest point above the table top
+    success_reward: float
+    workspace_penalty: float  # per block leaving the manipulable workspace
+    max_primitives: int  # T_max
 
 
 @dataclass(frozen=True)
@@ -34,12 +32,11 @@ class StepResult:
 
 
 class PushGraspTask:
-    def __init__(self, config: TaskConfig | None = None) -> None:
-        self.cfg = config or TaskConfig()
+    def __init__(self, config: TaskConfig) -> None:
+        self.cfg = config
 
     def in_workspace(self, x: float, y: float, z: float) -> bool:
-        c = self.cfg
-        return c.workspace_x[0] <= x <= c.workspace_x[1] and c.workspace_y[0] <= y <= c.workspace_y[1] and z > -0.02
+        return PUSH_X[0] <= x <= PUSH_X[1] and PUSH_Y[0] <= y <= PUSH_Y[1] and z > -0.02  # the push schema's reach
 
     def evaluate(
         self,
