@@ -15,6 +15,13 @@ SECRET = "sk" + "-test-DO-NOT-LOG-0123456789abcdef"
 GOOD = '{"u":1,"x":0.65,"y":0.02,"z":0.025,"yaw":0.3}'
 
 
+def _backend(**kw) -> LiteLLMBackend:
+    """A backend with every value spelled (LiteLLMBackend has no defaults: conf/proposer/ gives them in runs)."""
+    base = dict(api_base=None, api_key_env=None, temperature=0.0, max_tokens=64, timeout_s=30.0, num_retries=0,
+                response_format=None, stop=None, endpoint="chat")
+    return LiteLLMBackend(**{**base, **kw})
+
+
 @pytest.fixture()
 def key(monkeypatch):
     monkeypatch.setenv("OPENAI_API_KEY", SECRET)
@@ -26,7 +33,7 @@ def abstraction(env):
 
 
 def _proposer(tmp_path, mock, **kw):
-    be = LiteLLMBackend(model="gpt-4o-mini", num_retries=0, timeout_s=5, extra={"mock_response": mock})
+    be = _backend(model="gpt-4o-mini", num_retries=0, timeout_s=5, extra={"mock_response": mock})
     return LLMProposer(be, PromptTemplate.load("full_v1"), log_path=tmp_path / "p.jsonl", **kw)
 
 
@@ -197,7 +204,7 @@ def test_a_chat_answer_that_starts_with_a_newline_is_still_read():
 
     assert load_proposer_config("openai_compatible")["stop"] is None
     answer = '\n{"u":1,"x":0.65,"y":0.0,"z":0.025,"yaw":0.1}\n'
-    be = LiteLLMBackend(model="openai/gemma", api_base="http://127.0.0.1:9/v1", num_retries=0, timeout_s=5,
+    be = _backend(model="openai/gemma", api_base="http://127.0.0.1:9/v1", num_retries=0, timeout_s=5,
                         extra={"mock_response": answer})
     got = LLMProposer(be, PromptTemplate.load("compact_v1")).propose({"target": None, "blocks": [], "last_actions": []})
     assert got.primitive is not None and got.primitive.name == "grasp", got.reason
@@ -207,7 +214,7 @@ def test_the_text_endpoint_sends_the_flattened_few_shot_prompt(monkeypatch):
     """endpoint=text calls litellm.text_completion with the one prompt the embedded base model gets."""
     from prompted_explore.guidance.prompt import flatten
 
-    be = LiteLLMBackend(model="text-completion-openai/gemma", api_base="http://127.0.0.1:9/v1", endpoint="text",
+    be = _backend(model="text-completion-openai/gemma", api_base="http://127.0.0.1:9/v1", endpoint="text",
                         stop=["\n"], num_retries=0, timeout_s=5)
     seen = {}
 
@@ -228,4 +235,4 @@ def test_the_text_endpoint_sends_the_flattened_few_shot_prompt(monkeypatch):
     assert seen["prompt"] == flatten(msgs) and "messages" not in seen and seen["stop"] == ["\n"]
     assert out.text.startswith(' {"u":0') and be.sampling()["endpoint"] == "text"
     with pytest.raises(ValueError, match="endpoint"):
-        LiteLLMBackend(model="x", endpoint="grpc")
+        _backend(model="x", endpoint="grpc")

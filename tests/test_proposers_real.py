@@ -17,6 +17,13 @@ from prompted_explore.guidance.prompt import PromptTemplate
 from prompted_explore.guidance.proposers import LLMProposer
 
 
+def _backend(**kw) -> LiteLLMBackend:
+    """A backend with every value spelled (LiteLLMBackend has no defaults: conf/proposer/ gives them in runs)."""
+    base = dict(api_base=None, api_key_env=None, temperature=0.0, max_tokens=64, timeout_s=30.0, num_retries=0,
+                response_format=None, stop=None, endpoint="chat")
+    return LiteLLMBackend(**{**base, **kw})
+
+
 @pytest.fixture(scope="module")
 def scenes(env):
     return {lv: env.reset(seed=3, options={"occlusion": lv})[1]["abstraction"] for lv in ("low", "high")}
@@ -56,7 +63,7 @@ def test_embedded_schema_constrained_decoding(scenes):
     from prompted_explore.guidance import embedded as emb
 
     emb.register(n_threads=2, n_ctx=2048, prompt_lookup=True, seed=0, pruned_vocab=True, key_constraint=False)
-    be = LiteLLMBackend(model="embedded/gemma-3-270m", max_tokens=64, response_format="json_schema")
+    be = _backend(model="embedded/gemma-3-270m", max_tokens=64, response_format="json_schema")
     prop = LLMProposer(be, PromptTemplate.load("compact_v1"))
     p = prop.propose(scenes["low"])
     assert p.primitive is not None, p.reason  # the grammar guarantees the contract's shape

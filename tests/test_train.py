@@ -165,11 +165,11 @@ def test_the_evaluation_schedule_is_denser_early():
     """budget.eval_early_every/until: evaluations every 250 steps to 5,000, then every 1,000 (paper)."""
     from prompted_explore.agents.callbacks import Monitoring
 
-    m = Monitoring(1000, 30, (0.7,), 0, 1_000_003, 30000, eval_early_every=250, eval_early_until=5000)
+    m = Monitoring(1000, 30, (0.7,), 0, 1_000_003, 30000, 100, False, eval_early_every=250, eval_early_until=5000)
     steps = [n for n in range(0, 30001) if m.evaluates_at(n)]
     assert steps[:5] == [250, 500, 750, 1000, 1250] and 4750 in steps and 5250 not in steps
     assert len(steps) == 20 + 25 and steps[-1] == 30000
-    assert [n for n in range(0, 3001) if Monitoring(1000, 30, (), 0, 1_000_003, 3000).evaluates_at(n)] == [1000, 2000, 3000]
+    assert [n for n in range(0, 3001) if Monitoring(1000, 30, (), 0, 1_000_003, 3000, 100, False, 0, 0).evaluates_at(n)] == [1000, 2000, 3000]
     paper = _compose(["budget=paper"]).budget
     assert (paper.eval_early_every, paper.eval_early_until) == (250, 5000)
 
@@ -490,8 +490,19 @@ def test_the_runtime_configs_come_from_the_yaml_alone():
     from prompted_explore.run.builders import gate_config, shaping_config
     from prompted_explore.shaping import PushFirstConfig
 
+    from prompted_explore.agents.callbacks import Monitoring
+    from prompted_explore.guidance.backends import LiteLLMBackend
+    from prompted_explore.guidance.schedule import EpsilonSchedule
+
     for cls in (GateConfig, PushFirstConfig):
         assert all(f.default is dataclasses.MISSING for f in dataclasses.fields(cls)), cls.__name__
+    # the fields conf/ sets (budget, logger, guidance, proposer): none keeps a default beside the YAML's
+    for cls, keys in ((Monitoring, ("log_every", "progress", "eval_early_every", "eval_early_until")),
+                      (EpsilonSchedule, ("eps0", "kind")),
+                      (LiteLLMBackend, ("api_base", "api_key_env", "temperature", "max_tokens", "timeout_s", "num_retries",
+                                        "response_format", "stop", "endpoint"))):
+        defaults = {f.name for f in dataclasses.fields(cls) if f.default is not dataclasses.MISSING} & set(keys)
+        assert not defaults, (cls.__name__, sorted(defaults))
     cfg = _compose(["experiment=llm_sac_ppo_gate"])
     g = gate_config(cfg)
     assert (g.gamma, g.mode_prior, g.target_grasp_rate) == (cfg.algo.gamma, cfg.gate.mode_prior, cfg.gate.target_grasp_rate)

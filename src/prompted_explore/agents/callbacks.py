@@ -29,10 +29,10 @@ class Monitoring:
     seed: int
     eval_seed_offset: int  # the evaluation set's first seed (conf/eval_set/)
     total_steps: int
-    log_every: int = 100
-    progress: bool = True
-    eval_early_every: int = 0
-    eval_early_until: int = 0
+    log_every: int
+    progress: bool
+    eval_early_every: int
+    eval_early_until: int
 
     def evaluates_at(self, n: int) -> bool:
         """Whether env step ``n`` (> 0) ends with a periodic evaluation."""

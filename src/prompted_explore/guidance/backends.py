@@ -55,17 +55,18 @@ class Completion:
 class LiteLLMBackend:
     """One configured model. ``api_key_env`` names the variable holding the key (never the key)."""
 
+    # every value from conf/proposer/ (guidance.factory passes each one): no defaults of their own to contradict it
     model: str
-    api_base: str | None = None
-    api_key_env: str | None = None
-    temperature: float = 0.0
-    max_tokens: int = 64
-    timeout_s: float = 30.0
-    num_retries: int = 2
-    response_format: str | None = None  # None, "json_object" or "json_schema"
-    stop: list[str] | None = None
-    endpoint: str = "chat"  # chat (messages) | text (one flattened prompt: base models behind /v1/completions)
-    extra: dict = field(default_factory=dict)
+    api_base: str | None
+    api_key_env: str | None
+    temperature: float
+    max_tokens: int
+    timeout_s: float
+    num_retries: int
+    response_format: str | None  # None, "json_object" or "json_schema"
+    stop: list[str] | None
+    endpoint: str  # chat (messages) | text (one flattened prompt: base models behind /v1/completions)
+    extra: dict = field(default_factory=dict)  # extra litellm.completion keywords (tests: mock_response)
 
     def __post_init__(self) -> None:
         if self.timeout_s <= 0:

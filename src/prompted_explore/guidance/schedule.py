@@ -16,8 +16,8 @@ class EpsilonSchedule:
     ``steps`` equal stages; ``constant`` holds eps0. All are 0 for t >= t_guide."""
 
     t_guide: int
-    eps0: float = 1.0
-    kind: Kind = "linear"
+    eps0: float  # guidance.eps0
+    kind: Kind   # guidance.schedule
     decay_to: float = 0.01
     steps: int = 4
 
