@@ -131,6 +131,24 @@ def test_embedded_threads_share_the_cpus_in_a_sweep(monkeypatch):
     assert thread_share(4) == 2  # two jobs on four CPUs: two each
     monkeypatch.setenv(CONCURRENT_JOBS_ENV, "8")
     assert thread_share(2) == 1  # never zero
+    assert thread_share("auto") == 1
+
+
+def test_embedded_threads_auto_take_every_core_alone_and_the_share_in_a_sweep(monkeypatch):
+    """n_threads: auto (conf/proposer/embedded.yaml): a lone run uses every core it may run on, a sweep job its
+    share; a count that is no count fails naming the key."""
+    import os
+
+    from prompted_explore.guidance.embedded import CONCURRENT_JOBS_ENV, thread_share
+
+    monkeypatch.setattr(os, "sched_getaffinity", lambda pid: set(range(16)), raising=False)
+    monkeypatch.delenv(CONCURRENT_JOBS_ENV, raising=False)
+    assert thread_share("auto") == 16
+    monkeypatch.setenv(CONCURRENT_JOBS_ENV, "3")
+    assert thread_share("auto") == 5
+    for bad in (0, -2, "four", 2.5, True):
+        with pytest.raises(ValueError, match="n_threads"):
+            thread_share(bad)
 
 
 def test_a_shared_cache_serves_later_runs_but_never_another_seeds_draw(tmp_path, key, abstraction):

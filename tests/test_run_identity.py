@@ -145,6 +145,17 @@ def test_a_broken_identity_file_gives_a_clear_error_and_auto_sets_it_aside(tmp_p
     assert (tmp_path / "stale-unreadable" / "checkpoint").is_dir() and not (tmp_path / "checkpoint").exists()
 
 
+def test_the_embedded_models_thread_count_is_no_part_of_a_runs_identity():
+    """One thread and two give bit-equal logits (test_lookup_decoding), so the thread setting names no other run;
+    the identity writes 2, the value every run before n_threads: auto hashed with."""
+    base = _compose(["experiment=llm_sac_shaping"])
+    assert base.proposer.embedded.n_threads == "auto"
+    assert identity(base)["proposer"]["embedded"]["n_threads"] == 2
+    for n in (1, 2, 16):
+        assert config_hash(_compose(["experiment=llm_sac_shaping", f"proposer.embedded.n_threads={n}"])) == config_hash(base)
+    assert config_hash(_compose(["experiment=llm_sac_shaping", "proposer.embedded.n_ctx=4096"])) != config_hash(base)
+
+
 def test_committed_runs_keep_their_config_hash():
     """Every run in the committed Table I stores is found again by the config that made it (so a config change
     that moves a hash makes make reproduce-table rerun everything: it must come with a migration)."""

@@ -486,13 +486,12 @@ def test_the_runtime_configs_come_from_the_yaml_alone():
     """No second set of defaults: the dataclasses have none, and the builders fill every field from conf/."""
     import dataclasses
 
-    from prompted_explore.agents.ppo_gate import GateConfig
-    from prompted_explore.run.builders import gate_config, shaping_config
-    from prompted_explore.shaping import PushFirstConfig
-
     from prompted_explore.agents.callbacks import Monitoring
+    from prompted_explore.agents.ppo_gate import GateConfig
     from prompted_explore.guidance.backends import LiteLLMBackend
     from prompted_explore.guidance.schedule import EpsilonSchedule
+    from prompted_explore.run.builders import gate_config, shaping_config
+    from prompted_explore.shaping import PushFirstConfig
 
     for cls in (GateConfig, PushFirstConfig):
         assert all(f.default is dataclasses.MISSING for f in dataclasses.fields(cls)), cls.__name__

@@ -32,6 +32,11 @@ from prompted_explore.core.run_files import CHECKPOINT, CHECKPOINT_OLD, IDENTITY
 VOLATILE = ("paths", "logger", "resume", "hydra", "run_name")
 IDENTITY_FILE = IDENTITY
 PROPOSER_PREFIX = {"llm": "llm_", "heuristic": "heuristic_", "random": "random_"}
+# The embedded model's thread count is no part of a run's identity: one thread and two give bit-equal logits
+# (tests/test_lookup_decoding.py::test_the_thread_count_changes_no_logits), so a sweep job (1 of 2 cores) and a
+# lone run (2, or every core with n_threads: auto) are the same run. Every run before 2026-12-17 hashed with
+# n_threads: 2, so the identity writes that value whatever the setting, and their hashes stand.
+THREADS_IN_IDENTITY = 2
 # Environment settings that were the env dataclasses' own defaults, not in cfg.env, until 2026-12-17, when every
 # value moved into conf/env/push_grasp.yaml (core/env_settings). A run that keeps one of them at this value hashes
 # as it did then, so every stored run keeps its config hash; a run that changes one hashes with it. Frozen: a later
@@ -70,6 +75,9 @@ def identity(cfg: DictConfig) -> dict:
     guidance = data.get("guidance") or {}
     if not is_guided(guidance):
         data.pop("proposer", None)  # never called: a proposer setting does not make another unguided run
+    embedded = (data.get("proposer") or {}).get("embedded")
+    if isinstance(embedded, dict) and "n_threads" in embedded:
+        embedded["n_threads"] = THREADS_IN_IDENTITY  # the thread count changes no answer: not part of what a run is
     if isinstance(data.get("env"), dict):
         data["env"] = without_implicit_env(data["env"])
     if (data.get("eval_set") or {}).get("name") == "tuned":

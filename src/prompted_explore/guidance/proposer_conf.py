@@ -21,7 +21,7 @@ from omegaconf.errors import OmegaConfBaseException
 class EmbeddedConf:
     """The in-process model (guidance.embedded); conf/proposer/embedded.yaml states every value."""
 
-    n_threads: int = MISSING
+    n_threads: Union[int, str] = MISSING  # a count, or auto: the run's CPU share (core/cpu_share.thread_share)
     n_ctx: int = MISSING
     prompt_lookup: bool = MISSING  # greedy answers by prompt-lookup drafting
     pruned_vocab: bool = MISSING  # greedy answers from the pruned-vocabulary copy

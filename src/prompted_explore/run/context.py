@@ -133,13 +133,13 @@ def _set_aside_stale_records(out: Path) -> Path | None:
 
 
 def _embedded_threads(cfg: DictConfig) -> dict[str, str]:
-    """How many threads the embedded model of a guided run really gets (its configured count capped at the
+    """How many threads the embedded model of a guided run really gets (its share of the CPUs for auto, else its configured count capped at the
     sweep job's CPU share, cpu_share.thread_share): the answers do not depend on it (measured, docs/
     reproducibility.md), its speed does."""
     emb = cfg.proposer.get("embedded")
     if emb is None or not is_guided(cfg.guidance) or not str(cfg.proposer.get("model", "")).startswith("embedded/"):
         return {}
-    return {"embedded_threads": str(thread_share(int(emb.n_threads)))}
+    return {"embedded_threads": str(thread_share(emb.n_threads))}
 
 
 def _check_environment_on_resume(rec: RunRecorder, now: dict[str, str]) -> None:

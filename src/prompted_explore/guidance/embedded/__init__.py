@@ -38,7 +38,7 @@ _registered: dict[EmbeddedOptions, EmbeddedLlama] = {}
 _lock = threading.Lock()
 
 
-def make_handler(*, n_threads: int, n_ctx: int, prompt_lookup: bool, seed: int, pruned_vocab: bool,
+def make_handler(*, n_threads: int | str, n_ctx: int, prompt_lookup: bool, seed: int, pruned_vocab: bool,
                  key_constraint: bool) -> EmbeddedLlama:
     """A new provider instance (its model loads on first use). Every option is stated: their values live in
     conf/proposer/embedded.yaml alone."""
@@ -53,7 +53,7 @@ def _close_all() -> None:
 atexit.register(_close_all)
 
 
-def register(*, n_threads: int, n_ctx: int, prompt_lookup: bool, seed: int, pruned_vocab: bool,
+def register(*, n_threads: int | str, n_ctx: int, prompt_lookup: bool, seed: int, pruned_vocab: bool,
              key_constraint: bool) -> EmbeddedLlama:
     """Register the provider with litellm (idempotent per configuration); local models cost 0."""
     litellm = import_litellm()

@@ -25,7 +25,7 @@ MODEL = "gemma-3-270m"
 class EmbeddedOptions:
     """The proposer config's ``embedded:`` block (conf/proposer/embedded.yaml says what each does)."""
 
-    n_threads: int
+    n_threads: int | str  # a count or auto (core/cpu_share.thread_share)
     n_ctx: int
     prompt_lookup: bool
     seed: int

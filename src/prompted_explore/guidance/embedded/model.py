@@ -19,7 +19,7 @@ def model_path() -> Path:
     return target
 
 
-def load_llama(path: Path, n_ctx: int, n_threads: int, seed: int):
+def load_llama(path: Path, n_ctx: int, n_threads: int | str, seed: int):
     """A llama context on ``path`` with this job's share of the CPUs (``cpu_share.thread_share``)."""
     from llama_cpp import Llama
 
