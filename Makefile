@@ -3,7 +3,13 @@ SHELL := /bin/bash
 PYTHON ?= python3.11
 VENV := .venv
 PY := $(VENV)/bin/python
-STAMP := $(VENV)/.installed
+LOCK := requirements.lock
+# llama-cpp-python builds from source with CMAKE_ARGS (below); the stamp names the version and the flags,
+# so a change of either reinstalls it (pip's own wheel cache ignores CMAKE_ARGS and is never used for it)
+LLAMA := $(shell grep -m1 '^llama-cpp-python==' $(LOCK))
+LLAMA_BUILD = $(shell printf '%s %s' '$(LLAMA)' '$(CMAKE_ARGS)' | md5sum | cut -c1-12)
+STAMP = $(VENV)/.installed-$(LLAMA_BUILD)
+LLAMA_WHEELS = $(HOME)/.cache/prompted-explore/llama-wheels/$(LLAMA_BUILD)
 
 .DEFAULT_GOAL := help
 ARGS ?=
@@ -12,20 +18,28 @@ ARGS ?=
 help: ## show this help
 	@grep -hE '^[a-zA-Z_-]+:.*?## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*?## "}; {printf "  \033[36m%-12s\033[0m %s\n", $$1, $$2}'
 
-# llama-cpp-python builds from source; its default build segfaults in the AMX kernels on these CPUs.
-export CMAKE_ARGS ?= -DGGML_NATIVE=OFF -DGGML_AVX2=ON -DGGML_FMA=ON -DGGML_F16C=ON -DGGML_AVX512=OFF -DGGML_AMX_INT8=OFF -DGGML_AMX_TILE=OFF -DGGML_AMX_BF16=OFF
+# llama-cpp-python builds from source; its default build segfaults in the AMX kernels on these CPUs, and
+# llamafile's sgemm (batches of >= 2 tokens) and REPACK (gemm vs gemv) make a token's logits depend on how
+# tokens are batched, so the embedded model's drafted answers would not be plain greedy ones
+# (guidance/embedded/model.py batch_invariant refuses such a build).
+export CMAKE_ARGS ?= -DGGML_NATIVE=OFF -DGGML_AVX2=ON -DGGML_FMA=ON -DGGML_F16C=ON -DGGML_AVX512=OFF -DGGML_AMX_INT8=OFF -DGGML_AMX_TILE=OFF -DGGML_AMX_BF16=OFF -DGGML_LLAMAFILE=OFF -DGGML_CPU_REPACK=OFF
 
 # Exact versions (requirements.lock, `make lock` regenerates it); pyproject.toml keeps the ranges for
 # library users. The lock names torch's CPU build (2.13.0+cpu, on this machine's disk in /opt/wheels: a
 # bare `torch` pulls a multi-GB CUDA build).
-LOCK := requirements.lock
 TORCH_WHEELS ?= /opt/wheels
 $(STAMP): pyproject.toml $(LOCK)
 	@command -v $(PYTHON) >/dev/null || { echo "need $(PYTHON) (pybullet ships Linux wheels up to cp311)"; exit 1; }
 	test -x $(PY) || $(PYTHON) -m venv $(VENV)
 	$(PY) -m pip install --quiet --upgrade pip
-	$(PY) -m pip install --quiet -r $(LOCK)
+	grep -v '^llama-cpp-python==' $(LOCK) > $(VENV)/requirements-but-llama.txt
+	$(PY) -m pip install --quiet -r $(VENV)/requirements-but-llama.txt
+	ls $(LLAMA_WHEELS)/*.whl >/dev/null 2>&1 || { rm -rf $(LLAMA_WHEELS).part && \
+	  $(PY) -m pip wheel --quiet --no-deps --no-cache-dir -w $(LLAMA_WHEELS).part '$(LLAMA)' && mv $(LLAMA_WHEELS).part $(LLAMA_WHEELS); }
+	$(PY) -m pip install --quiet --no-deps --force-reinstall $(LLAMA_WHEELS)/*.whl
 	$(PY) -m pip install --quiet --no-deps -e .
+	$(PY) -c 'from prompted_explore.guidance.embedded.model import batch_invariant; batch_invariant()'
+	rm -f $(VENV)/.installed*
 	touch $(STAMP)
 
 # uv prefers the versions already in its output file: a new dependency adds its own pins and moves no other

@@ -1,6 +1,6 @@
 """Benchmark the embedded model's greedy decoding policies on the compact prompt.
 
-    python experiments/bench_lookup.py [--per-level 10] [--repeats 2] [--threads 2] [--json]
+    python experiments/bench_lookup.py [--per-level 10] [--repeats 2] [--threads 2] [--json] [--out DIR]
 
 Decoding policies of ``guidance.embedded.lookup_decoding.LookupGenerator`` on two llama contexts, interleaved
 scene by scene in one process (the machine's speed drifts; side by side is the only fair way):
@@ -15,8 +15,11 @@ scene by scene in one process (the machine's speed drifts; side by side is the o
 - ``lookup_pruned_keys``: that, with the answer's keys constrained to the primitive ``u`` selected
   (``lookup_decoding.KeyConstraint``) — the embedded proposer's default — on the same context.
 
-Before every timed call the KV cache holds what the previous scene's prompt shares with this one (the
-static prefix and more), as in training. Prints per
+- ``lookup_pruned_keys_static_only``: the default as it was before 2026-12-17, when the KV cache kept only the
+  static prefix between calls (the prompt's last user message evaluated every time).
+
+Each policy has its own llama context, so before every timed call its KV cache holds the previous scene's
+prompt, as in training (the next call evaluates the tokens after their common prefix). Prints per
 policy the median and 95th-percentile latency, forward passes and logits rows per answer, and how
 many answers equal plain greedy decoding; with --json the last line is one JSON object.
 """
@@ -29,18 +32,23 @@ import prompted_explore  # noqa: F401  (first: pins the CPU's numeric code paths
 import argparse
 import json
 import statistics
+import sys
 import time
+from pathlib import Path
 
 import numpy as np
 
 from prompted_explore.core.env_settings import env_settings
+from prompted_explore.core.run_environment import write_meta
 from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.envs.scene import LEVELS
 from prompted_explore.guidance.embedded import flatten, model_path
 from prompted_explore.guidance.embedded.lookup_decoding import KeyConstraint, LookupGenerator
+from prompted_explore.guidance.embedded.model import load_llama
 from prompted_explore.guidance.embedded.pruned_vocab import prepare
 from prompted_explore.guidance.prompt import PromptTemplate, vocabulary_text
 
+ROOT = Path(__file__).resolve().parents[1]
 POLICIES = {
     "plain": dict(max_draft=0, opening_ngram=0),
     "lookup_v1": dict(ngram=8, max_draft=16, opening_ngram=0),
@@ -64,6 +72,17 @@ def scene_prompts(per_level: int, template: str, env_name: str) -> tuple[list[st
     return prompts, statics.pop()
 
 
+def contexts(threads: int) -> tuple[dict, object]:
+    """One llama context per policy (each sees the prompts in training's order, so its KV cache holds the
+    previous scene's prompt), the full model or the pruned copy; and the pruned vocabulary to close."""
+    path, vocab = prepare(model_path(), vocabulary_text())
+    gens = {name: LookupGenerator(load_llama(model_path(), 2048, threads, 0), **pol) for name, pol in POLICIES.items()}
+    for name, constraint in (("lookup_pruned", None), ("lookup_pruned_keys", KeyConstraint()),
+                             ("lookup_pruned_keys_static_only", KeyConstraint())):
+        gens[name] = LookupGenerator(load_llama(path, 2048, threads, 0), vocab=vocab, constraint=constraint)
+    return gens, vocab
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     ap.add_argument("--per-level", type=int, default=10)
@@ -71,48 +90,53 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--template", default="compact_v1")
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--out", type=Path, default=None, help="also write the prompts and every policy's answers here")
     ap.add_argument("--env", default="push_grasp", help="a conf/env/ environment: push_grasp (the training default); figures recorded before 2026-12-17 used push_grasp_world, the then-bare PushGraspEnv()")
     args = ap.parse_args()
 
-    from llama_cpp import Llama
-
+    t_start = time.time()
     prompts, static = scene_prompts(args.per_level, args.template, args.env)
-    kw = dict(n_ctx=2048, n_threads=args.threads, n_threads_batch=args.threads, n_batch=512, seed=0, verbose=False)
-    llm = Llama(model_path=str(model_path()), **kw)
-    gens = {name: LookupGenerator(llm, **pol) for name, pol in POLICIES.items()}
-    path, vocab = prepare(model_path(), vocabulary_text())
-    small = Llama(model_path=str(path), **kw)
-    gens["lookup_pruned"] = LookupGenerator(small, vocab=vocab)
-    gens["lookup_pruned_keys"] = LookupGenerator(small, vocab=vocab, constraint=KeyConstraint())
-    for gen in (gens["plain"], gens["lookup_pruned"]):
-        gen.generate(prompts[-1], 64, static=static)  # fill the static prefix of each context
-    fixed = {name: gen.vocab.tokenize(static.encode("utf-8"), add_bos=True, special=False) for name, gen in gens.items()}
-    lat = {n: [] for n in gens}
-    passes = {n: [] for n in gens}
-    rows = {n: [] for n in gens}
-    answers = {n: [] for n in gens}
+    gens, vocab = contexts(args.threads)
+    n_static = len(vocab.tokenize(static.encode("utf-8"), add_bos=True, special=False))
+    for gen in gens.values():
+        gen.generate(prompts[-1], 64)  # fill each context's KV cache (not timed)
+    lat, passes, rows, answers = ({n: [] for n in gens} for _ in range(4))
     for rep in range(args.repeats):
         for prompt in prompts:
             for name, gen in gens.items():
-                # as in training, the KV cache holds the static prefix, evaluated alone (after any of the
-                # generators that share this context: each leaves exactly that prefix)
-                gen.cached = list(fixed[name])
+                if name.endswith("_static_only"):  # the decoder before 2026-12-17: only the static prefix kept
+                    gen.llm._ctx.kv_cache_seq_rm(-1, n_static, -1)
+                    gen.cached = gen.cached[:n_static]
                 gen.passes = gen.rows = 0
                 t0 = time.perf_counter()
-                text, _, _ = gen.generate(prompt, 64, static=static)
+                text, _, _ = gen.generate(prompt, 64)
                 lat[name].append(time.perf_counter() - t0)
                 passes[name].append(gen.passes)
                 rows[name].append(gen.rows)
                 if rep == 0:
                     answers[name].append(text)
-    llm.close()
-    small.close()
+    for gen in gens.values():
+        gen.llm.close()
     vocab.close()
+    result = report(prompts, args, lat, passes, rows, answers)
+    if args.out is not None:
+        args.out.mkdir(parents=True, exist_ok=True)
+        (args.out / "answers.json").write_text(json.dumps({"prompts": prompts, "answers": answers}, indent=1) + "\n")
+        (args.out / "result.json").write_text(json.dumps(result, indent=1) + "\n")
+        write_meta(args.out, "python experiments/bench_lookup.py " + " ".join(sys.argv[1:]), ROOT,
+                   wall_time_s=round(time.time() - t_start, 1), threads=args.threads, prompts=len(prompts))
+    if args.json:
+        print(json.dumps(result))
+
+
+def report(prompts, args, lat, passes, rows, answers) -> dict:
+    """Print the table; return it as a dict. The plain-greedy reference: the full model's plain policy;
+    the pruned policies answer over the pruned vocabulary, which holds every token a plain answer used."""
     result = {}
     print(f"{len(prompts)} scenes x {args.repeats} repeats, {args.threads} threads, template {args.template}")
     print("| policy | latency p50 / p95 (s) | passes / answer | logits rows / answer | equal to plain greedy |")
     print("|---|---|---|---|---|")
-    for name in gens:
+    for name in lat:
         same = sum(a == b for a, b in zip(answers[name], answers["plain"]))
         r = dict(latency_p50_s=round(statistics.median(lat[name]), 4),
                  latency_p95_s=round(float(np.percentile(lat[name], 95)), 4),
@@ -120,8 +144,7 @@ def main() -> None:
                  equal_to_plain=f"{same}/{len(prompts)}")
         result[name] = r
         print(f"| {name} | {r['latency_p50_s']:.3f} / {r['latency_p95_s']:.3f} | {r['passes']:g} | {r['rows']:g} | {r['equal_to_plain']} |")
-    if args.json:
-        print(json.dumps(result))
+    return result
 
 
 if __name__ == "__main__":

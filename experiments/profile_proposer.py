@@ -13,14 +13,15 @@ time minus the stages inside it):
       cache_get / cache_put         the SQLite proposal cache
       litellm                       LiteLLMBackend.complete: litellm's routing + the custom handler
         generate                    LookupGenerator.generate
-          tokenize                  the prompt and the static prefix (vocab.tokenize)
-          first_pass                the prompt's dynamic part + the opening draft, one llama pass
+          tokenize                  the prompt (vocab.tokenize)
+          first_pass                the prompt's tokens after the KV prefix it shares with the previous
+                                    prompt + the opening draft, one llama pass
           later_passes              each draft verification / next token (llama passes)
           choice                    the key constraint's checks (detokenize, top-k)
       parse_validate                contract parse + the validator (what is left of propose)
 
-The *floor* printed is first_pass alone: with the static prefix kept, an answer cannot cost less than
-evaluating the scene's tokens once. Writes profile.md, profile.json (per-proposal rows) and meta.json.
+The *floor* printed is first_pass alone: an answer cannot cost less than evaluating the prompt's new
+tokens once. Writes profile.md, profile.json (per-proposal rows) and meta.json.
 """
 
 from __future__ import annotations
@@ -58,7 +59,7 @@ class Timer:
     def __init__(self) -> None:
         self.now: dict[str, float] = defaultdict(float)
         self.passes = 0
-        self.static_tokens = 0
+        self.reused_tokens = 0
 
     def wrap(self, owner, attr: str, stage: str | None = None) -> None:
         fn = getattr(owner, attr)
@@ -66,7 +67,7 @@ class Timer:
         @functools.wraps(fn)
         def timed(*a, **kw):
             name = stage or attr
-            if name == "decode":  # the first llama pass of a call evaluates the prompt's dynamic part
+            if name == "decode":  # the first llama pass of a call evaluates the prompt's new tokens
                 name = "first_pass" if self.passes == 0 else "later_passes"
                 self.passes += 1
             t0 = time.perf_counter()
@@ -110,7 +111,15 @@ def instrument(timer: Timer, proposer) -> None:
             return generate(self, *a, **kw)
         finally:
             del vocab.tokenize
-            t.static_tokens = len(self.cached)  # the KV prefix kept between calls (the static text)
+
+    reuse = lookup_decoding.LookupGenerator._reuse
+
+    @functools.wraps(reuse)
+    def counted_reuse(self, tokens):  # the KV prefix this prompt shares with the previous one
+        timer.reused_tokens = reuse(self, tokens)
+        return timer.reused_tokens
+
+    lookup_decoding.LookupGenerator._reuse = counted_reuse
 
     lookup_decoding.LookupGenerator.generate = with_tokenize
 
@@ -147,10 +156,10 @@ def report(rows: list[dict], threads: int) -> str:
         lines.append(f"| {stage} | {ms:.1f} | {ms / (1000 * total):.1%} |")
     lines += [f"| **propose (total)** | **{1000 * total:.1f}** | 100 % |", "",
               f"llama passes per answer: median {statistics.median(r['passes'] for r in rows):g}; prompt tokens "
-              f"median {statistics.median(r['tokens_in'] for r in rows):g}, of which the static prefix kept in the KV "
-              f"cache {statistics.median(r['static_tokens'] for r in rows):g}; answer tokens "
+              f"median {statistics.median(r['tokens_in'] for r in rows):g}, of which the prefix shared with the "
+              f"previous prompt (in the KV cache) {statistics.median(r['reused_tokens'] for r in rows):g}; answer tokens "
               f"{statistics.median(r['tokens_out'] for r in rows):g}.",
-              f"Floor (first pass alone: the scene's tokens evaluated once): "
+              f"Floor (first pass alone: the prompt's new tokens evaluated once): "
               f"{1000 * statistics.median(r['own']['first_pass'] for r in rows):.1f} ms."]
     return "\n".join(lines)
 
@@ -172,7 +181,7 @@ def main() -> None:
     t0 = time.time()
     with tempfile.TemporaryDirectory() as tmp:
         proposer = build_proposer(conf, Path(tmp), seed=0, cache_path=Path(tmp) / "cache.sqlite")
-        proposer.propose(scenes[-1])  # load the model and fill the static prefix (not timed)
+        proposer.propose(scenes[-1])  # load the model and fill the KV cache (not timed)
         timer = Timer()
         instrument(timer, proposer)
         rows = []
@@ -180,7 +189,7 @@ def main() -> None:
             p = proposer.propose(ab)
             passes = timer.passes
             times = timer.take()
-            rows.append({"times": times, "own": own_times(times), "passes": passes, "static_tokens": timer.static_tokens,
+            rows.append({"times": times, "own": own_times(times), "passes": passes, "reused_tokens": timer.reused_tokens,
                          "tokens_in": p.tokens_in, "tokens_out": p.tokens_out, "valid": p.valid, "raw": p.raw})
         proposer.close()
     args.out.mkdir(parents=True, exist_ok=True)

@@ -120,6 +120,7 @@ def test_the_environment_names_versions_cpu_and_code_paths(tmp_path):
     for name in PACKAGES:
         assert env[f"version.{name}"] not in ("", "not installed"), name
     assert env["cpu_pin"] == cpu_pin.level() and env["cpu_model"]
+    assert "AVX2 = 1" in env["llama_cpu_features"] and "LLAMAFILE = 1" not in env["llama_cpu_features"]
     if cpu_pin.enabled():
         assert env["torch_cpu_capability"] == cpu_pin.pin()["ATEN_CPU_CAPABILITY"].upper()
         assert env["env.MKL_CBWR"] == cpu_pin.pin()["MKL_CBWR"]

@@ -1,7 +1,7 @@
 """A run guided by the embedded LLM gives the same proposals and evaluation metrics whatever the
-proposal cache holds: a cache hit skips a model call, so before the KV cache kept only the static
-prefix (``lookup_decoding.LookupGenerator._prefix``), the calls after a hit saw another history and
-answered otherwise (Table I's LLM rows moved by up to 5 points between a warm and a cold cache)."""
+proposal cache holds: a cache hit skips a model call, so the calls after it reuse another KV prefix
+(``lookup_decoding.LookupGenerator._reuse``); on a build whose rounding depended on batching that
+changed answers (Table I's LLM rows moved by up to 5 points between a warm and a cold cache)."""
 
 import json
 import sqlite3

@@ -9,6 +9,7 @@ from prompted_explore.envs.scene import LEVELS
 from prompted_explore.guidance.embedded import flatten, model_path
 from prompted_explore.guidance.embedded import pruned_vocab as pv
 from prompted_explore.guidance.embedded.lookup_decoding import LookupGenerator
+from prompted_explore.guidance.embedded.model import load_llama
 from prompted_explore.guidance.prompt import PromptTemplate, vocabulary_text
 
 
@@ -57,11 +58,8 @@ def test_pruned_file_is_a_row_subset_with_remapped_special_ids(pruned):
 
 @pytest.fixture(scope="module")
 def models(pruned, full_vocab):
-    from llama_cpp import Llama
-
     path, keep = pruned
-    kw = dict(n_ctx=2048, n_threads=2, n_threads_batch=2, n_batch=512, seed=0, verbose=False)
-    small, big = Llama(model_path=str(path), **kw), Llama(model_path=str(model_path()), **kw)
+    small, big = load_llama(path, 2048, 2, 0), load_llama(model_path(), 2048, 2, 0)
     yield small, big, pv.PrunedVocabulary(full_vocab, keep)
     small.close()
     big.close()
@@ -87,9 +85,10 @@ def test_real_scenes_stay_inside_and_get_the_full_models_answers(models, env):
 def test_a_prompt_outside_the_vocabulary_is_refused_before_touching_the_cache(models):
     small, _, vocab = models
     g = LookupGenerator(small, vocab=vocab)
+    before = list(g.cached)
     with pytest.raises(pv.OutsideVocabulary):
         g.generate("The quick brown fox jumps over the lazy dog:", 8)
-    assert g.cached == []
+    assert g.cached == before
 
 
 def test_provider_falls_back_to_the_full_model_outside_the_vocabulary(caplog):

@@ -6,12 +6,17 @@
 # job the CPU share it has in the protocol's two-job sweep (the embedded model at 1 thread), with a second queue
 # (or other work) beside it. Order: the protocol multirun's (method-major; the gate last, after its seed's LLM run).
 #   git worktree add /work/confirm 6c88b9e
+#   cp -a .venv /work/confirm-venv   # (done 2026-12-17, before main's llama build changed: see below; if it is
+#                                     # gone, `make install` inside /work/confirm builds the frozen Makefile's install)
 #   nohup bash experiments/scripts/confirm/queue.sh [jobs] > /work/confirm/queue.out 2>&1 &
 # jobs default: every (method, seed) of the protocol; a run whose folder holds its final evaluation is skipped, a
 # killed one continues from its last checkpoint (resume=auto).
 set -u
 wt=/work/confirm
-py=/work/main/.venv/bin/python
+# the frozen commit's install: its Makefile built llama-cpp-python with llamafile's sgemm and REPACK on (main's
+# build turns both off from 2026-12-17, which changes the embedded model's rounding); a copy of the venv every run
+# of this protocol so far used, so the confirmation's LLM runs keep the decoder they started with
+py=/work/confirm-venv/bin/python
 jobs=${1:-"$(for m in sac_shaping heuristic_sac_shaping llm_sac_shaping llm_sac_ppo_gate; do for s in 5 6 7 8 9; do printf '%s:%s ' $m $s; done; done)"}
 cd "$wt" || exit 1
 [ "$(git rev-parse HEAD)" = 6c88b9e497fe0aa1ba51f403b442bd5a2729e9fe ] || { echo "worktree is not at the frozen commit"; exit 1; }

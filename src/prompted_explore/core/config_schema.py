@@ -16,8 +16,8 @@ from omegaconf import MISSING
 
 @dataclass
 class ShapingConf:
-    """Types only: the values live in conf/shaping/push_first.yaml (defaults of shaping.PushFirstConfig
-    are for library use); absent with shaping=none."""
+    """Types only: the values live in conf/shaping/push_first.yaml (shaping.PushFirstConfig, built from
+    them by run.builders.shaping_config, has no defaults either); absent with shaping=none."""
 
     name: str = MISSING  # none | push_first | push_first_v0 | push_goal
     enabled: bool = False

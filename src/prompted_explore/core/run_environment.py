@@ -30,10 +30,23 @@ def package_versions() -> dict[str, str]:
     return out
 
 
+def llama_cpu_features() -> str:
+    """llama.cpp's CPU features as the installed build reports them: LLAMAFILE and REPACK change the
+    embedded model's rounding (guidance.embedded.model.batch_invariant), so two LLM runs that differ can be told
+    apart by their build."""
+    try:
+        import llama_cpp
+    except ImportError:
+        return "not installed"
+    return llama_cpp.llama_print_system_info().decode("utf-8", errors="replace").strip()
+
+
 def environment() -> dict[str, str]:
-    """Flat string map: python, platform, each package's version, the CPU and its pinned code paths."""
+    """Flat string map: python, platform, each package's version, the llama.cpp build, the CPU and its
+    pinned code paths."""
     return {"python": platform.python_version(), "platform": platform.platform(),
-            **{f"version.{k}": v for k, v in package_versions().items()}, **cpu_pin.in_force()}
+            **{f"version.{k}": v for k, v in package_versions().items()}, "llama_cpu_features": llama_cpu_features(),
+            **cpu_pin.in_force()}
 
 
 def as_tags(env: dict[str, str] | None = None) -> dict[str, str]:

@@ -12,8 +12,9 @@ The inference engine, apart from the proposal logic of ``guidance``:
   several per forward pass; the answer is the greedy one) and the key constraint;
 * ``pruned_vocab``: a copy of the GGUF whose vocabulary keeps only the tokens our prompts and answers use.
 
-Latency levers, measured in ``experiments/eval_proposer.py``: the static prompt prefix stays in
-llama.cpp's KV cache between calls (only the scene is evaluated), prompt-lookup drafting, and the
+Latency levers, measured in ``experiments/eval_proposer.py``: the previous prompt stays in llama.cpp's
+KV cache, and the next one evaluates only the tokens after their common prefix (exact on the build
+``make install`` makes, ``model.batch_invariant``), prompt-lookup drafting, and the
 pruned vocabulary (p50 0.23 s against 0.35 s on the full 262k-token vocabulary, docs). JSON-schema
 constrained decoding (a llama.cpp grammar built from the contract's schema) is used when the request
 carries ``response_format`` with a schema (proposer config ``response_format: json_schema``); it samples

@@ -73,7 +73,7 @@ class EmbeddedLlama(CustomLLM):
             self._pruned = (llm, LookupGenerator(llm, vocab=vocab, constraint=self._constraint()), vocab)
         return self._pruned[1]
 
-    def _greedy(self, prompt: str, max_tokens: int, static: str = "") -> tuple[str, int, int]:
+    def _greedy(self, prompt: str, max_tokens: int) -> tuple[str, int, int]:
         if self.options.pruned_vocab and not self.pruned_failed:
             try:
                 generator = self._pruned_generator()
@@ -83,7 +83,7 @@ class EmbeddedLlama(CustomLLM):
                             "model (slower) for the rest of this run", type(err).__name__, err)
             else:
                 try:
-                    return generator.generate(prompt, max_tokens, stop="\n", static=static)
+                    return generator.generate(prompt, max_tokens, stop="\n")
                 except OutsideVocabulary:
                     self.outside_vocab_calls += 1
                     if self.outside_vocab_calls == 1:
@@ -91,7 +91,7 @@ class EmbeddedLlama(CustomLLM):
                                     "full model answers such prompts (slower). Add the prompt's words to a "
                                     "template under conf/prompt/ or prompt.RENDERER_PHRASES to keep them fast.")
         self._model()
-        return self._lookup.generate(prompt, max_tokens, stop="\n", static=static)
+        return self._lookup.generate(prompt, max_tokens, stop="\n")
 
     def _grammar(self, schema: dict):
         from llama_cpp import LlamaGrammar
@@ -121,13 +121,10 @@ class EmbeddedLlama(CustomLLM):
         temperature = float(params.get("temperature") or 0.0)
         max_tokens = int(params.get("max_tokens") or 64)
         prompt = flatten(messages)
-        # what every call shares (system text, examples): the only KV prefix kept between calls, so an
-        # answer is a function of its prompt alone (lookup_decoding.LookupGenerator._prefix)
-        static = flatten(messages[:-1]) if messages and messages[-1].get("role") == "user" else ""
         with self._call_lock:  # one llama context: calls are serialised
             t0 = time.perf_counter()
             if self.options.prompt_lookup and grammar is None and temperature == 0.0 and stops in ([], ["\n"]):
-                text, n_in, n_out = self._greedy(prompt, max_tokens, static)
+                text, n_in, n_out = self._greedy(prompt, max_tokens)
                 usage = {"prompt_tokens": n_in, "completion_tokens": n_out, "total_tokens": n_in + n_out}
                 finish = "stop"
             else:

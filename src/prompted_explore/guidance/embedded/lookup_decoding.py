@@ -3,9 +3,10 @@
 A proposal mostly copies numbers that are already in the prompt, so the model is asked to *verify*
 guessed tokens (a draft) several per forward pass instead of producing them one pass each; the
 longest prefix of the draft that matches the model's own greedy choices is kept. The output is what
-plain greedy decoding produces — only faster — up to llama.cpp's float rounding, which depends on
-the batch shape (measured, ``experiments/bench_lookup.py --per-level 30``: 88 of 90 answers equal to
-plain greedy decoding; the first drafting policy 89 of 90).
+plain greedy decoding produces, bit for bit — only faster: on the build ``make install`` makes
+(``model.batch_invariant``) a token's logits do not depend on how tokens are split into passes
+(``experiments/bench_lookup.py`` counts the answers equal to plain greedy decoding; on a build with
+llamafile's sgemm and REPACK a near-tie flipped in ~2 % of answers).
 
 What a forward pass costs here (Gemma 3 270M on its full vocabulary, 2 threads;
 ``experiments/bench_lookup.py``): ~15 ms per pass whatever its size (reading the 262k-way output
@@ -82,6 +83,8 @@ def _occurrences(arr: np.ndarray, size: int) -> np.ndarray:
 
 
 class LookupGenerator:
+    """Greedy decoding with prompt-lookup drafts on one llama context (see the module docstring)."""
+
     def __init__(self, llm, ngram: int = 4, max_draft: int = 48, opening_ngram: int = 3, vocab=None,
                  constraint: KeyConstraint | None = None) -> None:
         self.llm = llm  # computes: its context, batch and logits
@@ -90,14 +93,25 @@ class LookupGenerator:
         self.ngram = ngram
         self.max_draft = max_draft
         self.opening_ngram = opening_ngram
-        self.cached: list[int] = []  # tokens whose keys/values are in the KV cache, in order
         self.n_vocab = llm.n_vocab()
         self.passes = 0  # forward passes and logits rows, for the benchmark
         self.rows = 0
         self.keep_first_logits = False  # tests and benchmarks: keep a copy of each call's first logits row
         self.first_logits: np.ndarray | None = None
 
+    @property
+    def cached(self) -> list[int]:
+        """The tokens whose keys and values the KV cache holds, in order: kept on the llama context, which
+        generators may share (the benchmarks run several policies on one)."""
+        return getattr(self.llm, "_kv_tokens", [])
+
+    @cached.setter
+    def cached(self, tokens: list[int]) -> None:
+        self.llm._kv_tokens = list(tokens)
+
     def invalidate(self) -> None:
+        """Forget the KV cache (the next call evaluates its prompt from position 0)."""
+        self.llm._ctx.kv_cache_seq_rm(-1, 0, -1)
         self.cached = []
 
     def _decode(self, tokens: list[int], pos: int, n_logits: int) -> np.ndarray:
@@ -163,39 +177,35 @@ class LookupGenerator:
                 return draft[:i]
         return draft
 
-    def _prefix(self, tokens: list[int], static: str) -> int:
-        """Make the KV cache hold exactly the static prefix's tokens, evaluated alone from position 0;
-        return how many. Only that prefix is ever reused: llama.cpp's rounding depends on how a
-        sequence was split into passes, so a KV prefix left by whichever prompt came before (the
-        longest common prefix) made an answer depend on the calls before it (measured: first-pass
-        logits up to 0.9 apart, so warm and cold proposal caches gave other runs). A static prefix
-        whose tokens are not a prefix of the prompt's (a merge across the boundary) is not used: the
-        whole prompt is evaluated from position 0, which is as deterministic, only slower."""
-        fixed = self.vocab.tokenize(static.encode("utf-8"), add_bos=True, special=False) if static else []
-        if len(fixed) >= len(tokens) or tokens[: len(fixed)] != fixed:
-            fixed = []
-        if not fixed or self.cached != fixed:  # (another generator may share this context: clear it)
-            self.llm._ctx.kv_cache_seq_rm(-1, 0, -1)
-            self.cached = []
-            if fixed:
-                self._decode(fixed, 0, n_logits=1)
-                self.cached = fixed
-        return len(fixed)
+    def _reuse(self, tokens: list[int]) -> int:
+        """Keep the longest prefix of ``tokens`` that the KV cache holds (leaving one token to evaluate);
+        drop the rest; return its length. Exact on a build whose logits do not depend on batching
+        (``model.batch_invariant``): a token's keys and values are then the same whichever passes computed
+        them, so an answer is a function of its prompt alone whatever was asked before (on a batching-
+        dependent build, reusing the previous prompt's prefix moved first-pass logits by up to 0.9)."""
+        common = 0
+        limit = min(len(self.cached), len(tokens) - 1)
+        while common < limit and self.cached[common] == tokens[common]:
+            common += 1
+        self.llm._ctx.kv_cache_seq_rm(-1, common, -1)
+        self.cached = self.cached[:common]
+        return common
 
-    def generate(self, prompt: str, max_tokens: int, stop: str = "\n", static: str = "") -> tuple[str, int, int]:
+    def generate(self, prompt: str, max_tokens: int, stop: str = "\n") -> tuple[str, int, int]:
         """Greedy continuation of ``prompt`` up to ``stop`` (excluded); returns (text, n_prompt, n_out).
-        ``static``: the prompt's opening that every call shares (the system text and examples), kept in
-        the KV cache between calls; the answer is a function of (prompt, static) alone."""
-        llm = self.llm
+        The prompt's tokens stay in the KV cache for the next call (``_reuse``)."""
         vocab = self.vocab
         stop_b = stop.encode()
         eos = vocab.token_eos()
         tokens = vocab.tokenize(prompt.encode("utf-8"), add_bos=True, special=False)
-        common = self._prefix(tokens, static)
+        common = self._reuse(tokens)
         try:
             out = self._continue(tokens, common, max_tokens, stop_b, eos)
-        finally:
-            llm._ctx.kv_cache_seq_rm(-1, common, -1)  # the KV cache keeps the static prefix only (see _prefix)
+        except BaseException:
+            self.invalidate()
+            raise
+        self.llm._ctx.kv_cache_seq_rm(-1, len(tokens), -1)  # keep the prompt, drop the answer
+        self.cached = list(tokens)
         return vocab.detokenize(out).decode("utf-8", errors="ignore"), len(tokens), len(out)
 
     def _continue(self, tokens: list[int], common: int, max_tokens: int, stop_b: bytes, eos: int) -> list[int]:

@@ -2,9 +2,11 @@
 
 from __future__ import annotations
 
+import os
 from pathlib import Path
 
 from prompted_explore.core.cpu_share import thread_share
+from prompted_explore.core.run_environment import llama_cpu_features
 
 
 def model_path() -> Path:
@@ -19,10 +21,43 @@ def model_path() -> Path:
     return target
 
 
+# What makes a token's logits depend on how tokens were split into passes (measured: 3-25 of 312 logits
+# rows of drafted batches bit-equal to one-token passes while any is on): llamafile's sgemm serves batches
+# of >= 2 tokens and ggml's dot products single ones, REPACK's weight layouts have a gemm for batches
+# and a gemv for single rows (build features, off in `make install`'s build), and ggml's tiled K-quant
+# matmul takes batches of >= 8 rows (a switch read once, at the process's first matrix product). With
+# all three off every matrix product is one per-element dot product: a drafted batch gives the logits of
+# one-token passes bit for bit (312 of 312 rows; tests/test_lookup_decoding.py), and a KV prefix left by
+# any earlier prompt is the one this prompt would compute itself.
+BATCH_DEPENDENT_FEATURES = ("LLAMAFILE", "REPACK")
+TILED_MATMUL = ("GGML_CPU_TILED_MM", "0")
+
+
+def batch_dependent_features(system_info: str) -> list[str]:
+    """The features of ``BATCH_DEPENDENT_FEATURES`` that llama.cpp's system-info line reports as on."""
+    on = {part.split("=")[0].strip() for part in system_info.split("|") if part.strip().endswith("= 1")}
+    return [f for f in BATCH_DEPENDENT_FEATURES if f in on]
+
+
+def batch_invariant() -> None:
+    """Make this process's llama.cpp give a token the same logits in any batch: switch the tiled matmul
+    off (forced, like ``core.cpu_pin``: call it before the process's first llama pass) and refuse a
+    build with ``BATCH_DEPENDENT_FEATURES``."""
+    os.environ[TILED_MATMUL[0]] = TILED_MATMUL[1]
+    bad = batch_dependent_features(llama_cpu_features())
+    if bad:
+        raise RuntimeError(
+            f"this llama-cpp-python build has {', '.join(f'{f} = 1' for f in bad)}: the embedded model's answers "
+            "would depend on how its tokens are batched, so drafting and the KV cache would change them. Rebuild "
+            "it with `make install` (CMAKE_ARGS -DGGML_LLAMAFILE=OFF -DGGML_CPU_REPACK=OFF, in the Makefile).")
+
+
 def load_llama(path: Path, n_ctx: int, n_threads: int | str, seed: int):
-    """A llama context on ``path`` with this job's share of the CPUs (``cpu_share.thread_share``)."""
+    """A llama context on ``path`` with this job's share of the CPUs (``cpu_share.thread_share``), on a
+    build and in a process whose logits do not depend on batching (``batch_invariant``)."""
     from llama_cpp import Llama
 
+    batch_invariant()
     threads = thread_share(n_threads)
     # n_threads_batch too: llama-cpp-python defaults it to every CPU, and prompt evaluation and our
     # drafted batches run on it (measured: two sweep jobs left at the default made ~4 proposals/min
