@@ -26,7 +26,7 @@ from pathlib import Path
 
 from omegaconf import open_dict
 
-from prompted_explore.core.config_compose import compose_train, with_paths
+from prompted_explore.run.config_compose import compose_train, with_paths
 
 
 def cfg_for(setting: str, steps: int, seed: int):

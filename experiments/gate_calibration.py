@@ -35,7 +35,7 @@ ROOT = Path(__file__).resolve().parents[1]
 
 def paper_config(seed: int, overrides: tuple[str, ...] = ()):
     """The config of a paper-scale gate run of this seed (its evaluation env and scene files)."""
-    from prompted_explore.core.config_compose import compose_train
+    from prompted_explore.run.config_compose import compose_train
 
     return compose_train(["experiment=llm_sac_ppo_gate", f"seed={seed}", "budget=paper", f"paths.root={ROOT}", *overrides])
 

@@ -14,7 +14,7 @@ import json
 import math
 from pathlib import Path
 
-from prompted_explore.core.config_compose import compose_train, with_paths
+from prompted_explore.run.config_compose import compose_train, with_paths
 
 FILE = Path(__file__).with_name("fingerprints.json")
 TINY = ["budget=quick", "budget.total_steps=240", "budget.eval_every=60", "budget.eval_episodes=2",

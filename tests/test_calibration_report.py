@@ -7,8 +7,8 @@ import pytest
 from prompted_explore.analysis.calibration import main, variant_rows
 from prompted_explore.analysis.curves import success_curves
 from prompted_explore.analysis.table import load_runs
-from prompted_explore.core.config_compose import compose_train
 from prompted_explore.core.project import CONF
+from prompted_explore.run.config_compose import compose_train
 
 VARIANTS = sorted(p.stem for p in (CONF / "calib").glob("*.yaml"))
 

@@ -36,6 +36,8 @@ def test_every_domain_key_exists_in_some_composition():
     ("algo.tau=0", "algo.tau=0.0 (must be in (0, 1])"),
     ("budget.final_eval_episodes=0", "budget.final_eval_episodes=0"),
     ("guidance.eps0=nan", "guidance.eps0=nan"),
+    ("guidance.decay_to=1.0", "guidance.decay_to=1.0 (must be in (0, 1))"),
+    ("guidance.steps=0", "guidance.steps=0 (must be >= 1"),
     ("budget.thresholds=[0.7,1.5]", "budget.thresholds contains 1.5"),
     ("env.task.max_primitives=0", "env.task.max_primitives=0 (must be >= 1"),
 ])

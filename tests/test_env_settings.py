@@ -10,11 +10,11 @@ import gymnasium as gym
 import pytest
 from omegaconf import OmegaConf
 
-from prompted_explore.core.config_compose import compose_train
 from prompted_explore.core.env_settings import default_env_settings, env_settings
 from prompted_explore.core.run_identity import IMPLICIT_ENV_UNTIL_2026_12_17, config_hash, identity
 from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.envs.settings import GROUPS, EnvConfig, build_env_config, default_env_config
+from prompted_explore.run.config_compose import compose_train
 
 
 def test_no_env_dataclass_has_a_default_of_its_own():

@@ -7,8 +7,8 @@ from omegaconf import open_dict
 
 from prompted_explore.agents.low_level_snapshot import sac_phase_key
 from prompted_explore.agents.run_state import RunState
-from prompted_explore.core.config_compose import compose_train, with_paths
 from prompted_explore.core.run_identity import VOLATILE
+from prompted_explore.run.config_compose import compose_train, with_paths
 
 TINY = ["budget=quick", "budget.total_steps=240", "budget.eval_every=60", "budget.eval_episodes=2",
         "budget.final_eval_episodes=3", "budget.checkpoint_every=120", "algo.learning_starts=40", "algo.batch_size=32",

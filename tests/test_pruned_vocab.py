@@ -78,8 +78,10 @@ def test_real_scenes_stay_inside_and_get_the_full_models_answers(models, env):
         assert n_in == n_in_full  # the same tokens, mapped
         equal += got == want
         assert got.strip().startswith('{"u":')
-    # equal unless the full model's choice is outside the kept set (or a float near-tie flips)
-    assert equal >= len(prompts) - 1
+    # on the batch-invariant build (make install) a kept token's logit does not depend on which other rows the
+    # output matrix has, so the answer is the full model's whenever its choice lies in the kept set: every one
+    # here, as in all 201 of bench_lookup_2026-12-17 (the earlier build flipped float near-ties)
+    assert equal == len(prompts)
 
 
 def test_a_prompt_outside_the_vocabulary_is_refused_before_touching_the_cache(models):

@@ -130,6 +130,19 @@ def test_a_run_without_the_gate_is_not_identified_by_the_gate_terms_it_never_use
     assert config_hash(_compose(["experiment=llm_sac_ppo_gate", "gate=ppo_uniform"])) != gated
 
 
+def test_a_schedules_shape_key_identifies_only_the_runs_of_that_schedule():
+    """decay_to (exponential) and steps (step) are YAML keys since 2026-12-17: a linear window is the run it was
+    before them whatever they say; under their own schedule they name another run."""
+    base = config_hash(_compose(["experiment=llm_sac_shaping"]))
+    assert config_hash(_compose(["experiment=llm_sac_shaping", "guidance.decay_to=0.2", "guidance.steps=2"])) == base
+    exp = _compose(["experiment=llm_sac_shaping", "guidance.schedule=exponential"])
+    assert "decay_to" in identity(exp)["guidance"] and "steps" not in identity(exp)["guidance"]
+    assert config_hash(_compose(["experiment=llm_sac_shaping", "guidance.schedule=exponential", "guidance.decay_to=0.2"])) \
+        != config_hash(exp) != base
+    step = _compose(["experiment=llm_sac_shaping", "guidance.schedule=step"])
+    assert config_hash(_compose(["experiment=llm_sac_shaping", "guidance.schedule=step", "guidance.steps=2"])) != config_hash(step)
+
+
 def test_a_broken_identity_file_gives_a_clear_error_and_auto_sets_it_aside(tmp_path):
     """A half-written or hand-edited identity.json: resume=true refuses it naming the file; resume=auto
     never continues its checkpoint but keeps it aside."""

@@ -58,7 +58,7 @@ def test_the_default_store_is_named_once_and_the_analysis_reads_it(tmp_path):
     default and `make mlflow-ui` read it instead of repeating it."""
     from pathlib import Path
 
-    from prompted_explore.core.config_compose import compose_train
+    from prompted_explore.run.config_compose import compose_train
     from prompted_explore.tracking.mlflow_store import PROJECT_ROOT, configured_tracking_uri
 
     cfg = compose_train([f"paths.root={tmp_path}"])

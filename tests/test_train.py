@@ -8,8 +8,8 @@ import pytest
 from omegaconf import OmegaConf
 
 from first_setting import FIRST_SETTING
-from prompted_explore.core.config_compose import compose_train, with_paths
 from prompted_explore.core.project import CONF
+from prompted_explore.run.config_compose import compose_train, with_paths
 
 EXPERIMENTS = sorted(p.stem for p in (CONF / "experiment").glob("*.yaml"))
 
@@ -60,7 +60,7 @@ def _gate(**over):
     """Test numbers for the gate's MDP (not the project's values: those live in conf/gate/, builders.gate_config)."""
     from prompted_explore.agents.ppo_gate import GateConfig
 
-    base = dict(k_prog=0.5, k_grasp=0.02, gamma=0.95, target_grasp_rate=0.5, dual_lr=0.05, lambda_init=0.0,
+    base = dict(k_prog=0.5, k_grasp=0.02, target_grasp_rate=0.5, dual_lr=0.05, lambda_init=0.0,
                 clearance=0.04, mode_prior=None)
     return GateConfig(**{**base, **over})
 
@@ -155,7 +155,8 @@ def test_gate_reward_is_potential_based():
             a[5:9] = [-1.0, -1.0, 1.0, -1.0]
             return a, None
 
-    env = GateEnv(PushGraspEnv(config=FIRST_SETTING, max_primitives=3), FixedLowLevel(), _gate(k_prog=1.0, gamma=0.9, k_grasp=0.1))
+    env = GateEnv(PushGraspEnv(config=FIRST_SETTING, max_primitives=3), FixedLowLevel(), _gate(k_prog=1.0, k_grasp=0.1),
+                  gamma=0.9)
     env.reset(seed=0, options={"occlusion": "low"})
     _, r, *_ = env.step(0)  # push: the target stays free, Phi = 1 -> 1 * (0.9 * 1 - 1) = -0.1
     assert r == pytest.approx(-0.1, abs=1e-6)
@@ -197,7 +198,7 @@ def test_an_untrained_gate_with_the_mode_prior_follows_the_low_levels_mode(prior
     from prompted_explore.agents.ppo_gate import GateEnv, GatePolicy, ModePriorPolicy, with_mode
     from prompted_explore.envs.env import PushGraspEnv
 
-    env = GateEnv(PushGraspEnv(config=FIRST_SETTING, max_primitives=3), _ModeLowLevel(), _gate(mode_prior=prior))
+    env = GateEnv(PushGraspEnv(config=FIRST_SETTING, max_primitives=3), _ModeLowLevel(), _gate(mode_prior=prior), gamma=0.95)
     obs, _ = env.reset(seed=0, options={"occlusion": "low"})
     assert env.observation_space.shape[0] == obs.shape[0] == env.env.observation_space.shape[0] + 1
     gate = PPO(ModePriorPolicy, env, seed=0, device="cpu", n_steps=8, batch_size=8,
@@ -212,7 +213,7 @@ def test_an_untrained_gate_with_the_mode_prior_follows_the_low_levels_mode(prior
         p_follow = float(dist.distribution.probs[0, want].detach())
         assert p_follow == pytest.approx(prior, abs=0.02)  # f(s) starts near 0 (SB3's output gain 0.01)
     # the uniform gate (mode_prior None) sees no mode feature and starts at p ~ 0.5
-    env_u = GateEnv(PushGraspEnv(config=FIRST_SETTING, max_primitives=3), _ModeLowLevel(), _gate())
+    env_u = GateEnv(PushGraspEnv(config=FIRST_SETTING, max_primitives=3), _ModeLowLevel(), _gate(), gamma=0.95)
     env_u.reset(seed=0, options={"occlusion": "low"})
     gate_u = PPO("MlpPolicy", env_u, seed=0, device="cpu", n_steps=8, batch_size=8)
     probs = gate_u.policy.get_distribution(th.as_tensor(obs[:-1])[None]).distribution.probs.detach()
@@ -241,14 +242,14 @@ def test_a_relative_grasp_rate_target_is_the_low_levels_own_rate():
             return a, None
 
     cfg = _gate(target_grasp_rate=None, dual_lr=0.1, mode_prior=0.9)
-    follow = GateEnv(PushGraspEnv(config=FIRST_SETTING, max_primitives=3), PushingLowLevel(), cfg)
+    follow = GateEnv(PushGraspEnv(config=FIRST_SETTING, max_primitives=3), PushingLowLevel(), cfg, gamma=0.95)
     follow.reset(seed=0, options={"occlusion": "low"})
     done = False
     while not done:  # the gate follows: three pushes, as the low level would
         _, _, term, trunc, _ = follow.step(0)
         done = term or trunc
     assert follow.dual.value == 0.0
-    overrule = GateEnv(PushGraspEnv(config=FIRST_SETTING, max_primitives=3), PushingLowLevel(), cfg)
+    overrule = GateEnv(PushGraspEnv(config=FIRST_SETTING, max_primitives=3), PushingLowLevel(), cfg, gamma=0.95)
     overrule.reset(seed=0, options={"occlusion": "high"})
     done, n = False, 0
     while not done:  # the gate grasps where the low level would push
@@ -497,13 +498,61 @@ def test_the_runtime_configs_come_from_the_yaml_alone():
         assert all(f.default is dataclasses.MISSING for f in dataclasses.fields(cls)), cls.__name__
     # the fields conf/ sets (budget, logger, guidance, proposer): none keeps a default beside the YAML's
     for cls, keys in ((Monitoring, ("log_every", "progress", "eval_early_every", "eval_early_until")),
-                      (EpsilonSchedule, ("eps0", "kind")),
+                      (EpsilonSchedule, ("t_guide", "eps0", "schedule", "decay_to", "steps")),
                       (LiteLLMBackend, ("api_base", "api_key_env", "temperature", "max_tokens", "timeout_s", "num_retries",
                                         "response_format", "stop", "endpoint"))):
         defaults = {f.name for f in dataclasses.fields(cls) if f.default is not dataclasses.MISSING} & set(keys)
         assert not defaults, (cls.__name__, sorted(defaults))
     cfg = _compose(["experiment=llm_sac_ppo_gate"])
     g = gate_config(cfg)
-    assert (g.gamma, g.mode_prior, g.target_grasp_rate) == (cfg.algo.gamma, cfg.gate.mode_prior, cfg.gate.target_grasp_rate)
+    assert (g.mode_prior, g.target_grasp_rate) == (cfg.gate.mode_prior, cfg.gate.target_grasp_rate)
     s = shaping_config(cfg)
     assert (s.lambda_0, s.n_push, s.t_max) == (cfg.shaping.lambda_0, cfg.shaping.n_push, cfg.env.task.max_primitives)
+
+
+def test_each_config_group_with_a_runtime_class_has_it_as_its_one_spec():
+    """shaping and gate: the Hydra schema is the runtime dataclass's fields plus the group's selectors, so a
+    key the class lacks fails at compose time and every key the class has is typed by it."""
+    import dataclasses
+
+    from omegaconf import OmegaConf
+    from omegaconf.errors import ConfigAttributeError, ValidationError
+
+    from prompted_explore.agents.ppo_gate import GateConfig
+    from prompted_explore.run.config_schema import GateConf, ShapingConf, group_schema
+    from prompted_explore.shaping import PushFirstConfig
+
+    names = lambda cls: [f.name for f in dataclasses.fields(cls)]  # noqa: E731
+    assert names(ShapingConf) == ["name", "enabled", *names(PushFirstConfig)]
+    assert names(GateConf) == ["name", "enabled", "low_level", "low_level_fraction", *names(GateConfig)]
+    with pytest.raises(Exception, match="shaping.lambda_zero"):
+        _compose(["shaping.lambda_zero=1.0"])
+    with pytest.raises(Exception, match="gate.k_prog"):
+        _compose(["gate.k_prog=lots"])
+
+    @dataclasses.dataclass(frozen=True)
+    class Toy:
+        rate: float
+        prior: float | None
+
+    node = OmegaConf.structured(group_schema("ToyConf", Toy, name=(str, "toy")))
+    node.prior, node.rate = None, 2  # the runtime class's types: Optional kept, an int widened to float
+    assert OmegaConf.to_container(node) == {"name": "toy", "rate": 2.0, "prior": None}
+    with pytest.raises(ValidationError):
+        node.rate = "fast"
+    with pytest.raises(ConfigAttributeError, match="rates"):
+        node.rates = 1.0
+
+
+def test_the_gate_discounts_its_progress_term_as_its_learner_does():
+    """Potential-based shaping needs PPO's gamma in the progress term: both come from algo.gamma, once."""
+    from prompted_explore.run.builders import build_gate, build_gate_env, gate_config
+
+    cfg = _compose(["experiment=llm_sac_ppo_gate", "algo.gamma=0.97"])
+
+    class NoLowLevel:
+        def predict(self, obs, deterministic=True):
+            raise AssertionError("not stepped here")
+
+    env = build_gate_env(cfg, NoLowLevel(), gate_config(cfg), mixer=None)
+    assert env.gamma == build_gate(cfg, env).gamma == 0.97

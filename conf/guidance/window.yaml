@@ -3,4 +3,6 @@
 name: window
 t_guide: ${budget.t_guide}
 eps0: 1.0
-schedule: linear
+schedule: linear   # linear | exponential | step | constant (guidance/schedule.py)
+decay_to: 0.01     # schedule=exponential: the share of eps0 left at t_guide
+steps: 4           # schedule=step: eps0 halves at each of this many equal stages

@@ -31,11 +31,11 @@ from pathlib import Path
 import numpy as np
 from omegaconf import OmegaConf
 
-from prompted_explore.core.config_compose import compose_train, with_paths  # noqa: E402
 from prompted_explore.core.run_environment import write_meta  # noqa: E402
 from prompted_explore.envs.scene import LEVELS  # noqa: E402
 from prompted_explore.guidance.factory import build_proposer  # noqa: E402
 from prompted_explore.run.builders import build_env, build_model  # noqa: E402
+from prompted_explore.run.config_compose import compose_train, with_paths  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[2]
 

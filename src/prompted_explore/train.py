@@ -21,9 +21,9 @@ from hydra.types import RunMode
 from omegaconf import DictConfig
 
 from prompted_explore.core.config_domains import check_domains
-from prompted_explore.core.config_schema import register
 from prompted_explore.core.run_identity import check_method
 from prompted_explore.guidance.proposer_conf import proposer_conf
+from prompted_explore.run.config_schema import register
 from prompted_explore.run.context import open_run
 from prompted_explore.run.finish import finish
 from prompted_explore.run.phases import plan

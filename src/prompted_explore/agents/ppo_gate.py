@@ -49,12 +49,13 @@ from prompted_explore.envs.primitive_schema import GRASP_SLICE, PUSH_SLICE
 
 @dataclass(frozen=True)
 class GateConfig:
-    """The gate's reward terms and start. No defaults: the values live once, in conf/gate/ppo.yaml and
-    ``algo.gamma`` (run.builders.gate_config)."""
+    """The gate's reward terms and start: the one spec of the gate group, whose Hydra schema
+    (run.config_schema) is these fields plus the group's own (name, enabled, the low level). No defaults:
+    the values live once, in conf/gate/ppo.yaml. The discount is not a gate term but the learner's
+    (``GateEnv(gamma=algo.gamma)``)."""
 
     k_prog: float
     k_grasp: float
-    gamma: float  # must equal the learner's gamma (potential-based shaping)
     target_grasp_rate: float | None  # None: the low level's own rate in the episode's states
     dual_lr: float
     lambda_init: float
@@ -138,12 +139,15 @@ class ModePriorPolicy(ActorCriticPolicy):
 
 class GateEnv(gym.Wrapper):
     """Turns PushGrasp-v0 into the gate's MDP: actions {0: push, 1: grasp}, the gate reward above.
-    Under ``mode_prior`` its observation ends with the low level's mode for that observation."""
+    Under ``mode_prior`` its observation ends with the low level's mode for that observation; ``gamma`` is
+    the PPO learner's discount, which the potential-based progress term must use to leave the optimal gate
+    unchanged."""
 
-    def __init__(self, env: gym.Env, low_level, config: GateConfig, mixer=None) -> None:
+    def __init__(self, env: gym.Env, low_level, config: GateConfig, gamma: float, mixer=None) -> None:
         super().__init__(env)
         self.low_level = low_level
         self.cfg = config
+        self.gamma = gamma
         self.mixer = mixer
         self.dual = DualGraspRate(self.cfg.target_grasp_rate, self.cfg.dual_lr, self.cfg.lambda_init)
         self.action_space = gym.spaces.Discrete(2)
@@ -204,7 +208,7 @@ class GateEnv(gym.Wrapper):
         phi_next = 0.0 if terminated else progress_potential(info["abstraction"], self.cfg.clearance)
         grasp = 1.0 if choice == 1 else 0.0
         lam = self.dual.value
-        reward = r_task + self.cfg.k_prog * (self.cfg.gamma * phi_next - self._phi) - (self.cfg.k_grasp + lam) * grasp
+        reward = r_task + self.cfg.k_prog * (self.gamma * phi_next - self._phi) - (self.cfg.k_grasp + lam) * grasp
         self._phi = phi_next
         gate_obs = self._observe(obs)
         self._ep_grasps += int(grasp)

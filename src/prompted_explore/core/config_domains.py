@@ -1,6 +1,6 @@
 """Domains of the numeric settings: a value outside its domain fails before any work, naming the key.
 
-The schema (``config_schema``) checks types at compose time; a type cannot say that a guidance window is not
+The schema (``run.config_schema``) checks types at compose time; a type cannot say that a guidance window is not
 negative (``guidance.t_guide=-5`` used to train silently as an unguided run) or that a discount lies in [0, 1].
 Each rule is a key, a predicate and the domain as a reader would write it. A key a composition lacks (the
 shaping terms with ``shaping=none``, the PPO block without the gate) is skipped; ``None`` is allowed where the
@@ -25,6 +25,8 @@ DOMAINS: dict[str, tuple[Callable[[float], bool], str]] = {
     "env.task.max_primitives": (POSITIVE, ">= 1 primitive per episode"),
     "guidance.t_guide": (NON_NEGATIVE, ">= 0 env steps (0: no guidance)"),
     "guidance.eps0": (UNIT, "in [0, 1]"),
+    "guidance.decay_to": (_in(0.0, 1.0, lo_open=True, hi_open=True), "in (0, 1)"),
+    "guidance.steps": (POSITIVE, ">= 1 stage"),
     "budget.total_steps": (POSITIVE, "> 0 env steps"),
     "budget.t_guide": (NON_NEGATIVE, ">= 0 env steps"),
     "budget.eval_every": (NON_NEGATIVE, ">= 0 env steps (0: no periodic evaluation)"),

@@ -63,10 +63,15 @@ def is_guided(guidance) -> bool:
     return str(guidance.get("name")) != "off" and int(guidance.get("t_guide") or 0) > 0
 
 
+# guidance keys that only one epsilon schedule reads (guidance/schedule.py; YAML keys since 2026-12-17)
+SCHEDULE_SHAPE_KEYS = {"decay_to": "exponential", "steps": "step"}
+
+
 def identity(cfg: DictConfig) -> dict:
     """The resolved config without the volatile keys (paths, logging, resume, Hydra, run name) and
     without what the run never uses: the proposer of an unguided run, the gate's terms of a run
-    without the gate — and without the default evaluation set (``eval_set=tuned``)."""
+    without the gate, a schedule's shape key under another schedule — and without the default evaluation
+    set (``eval_set=tuned``). Each of these rules keeps the hashes of the runs from before the key existed."""
     # drop the volatile keys before resolving: the same identity comes out inside a Hydra run and from a
     # plain compose (reproduce-table), where ${hydra:...} paths do not resolve
     kept = OmegaConf.create({k: cfg[k] for k in cfg if k not in VOLATILE})
@@ -82,6 +87,9 @@ def identity(cfg: DictConfig) -> dict:
         data["env"] = without_implicit_env(data["env"])
     if (data.get("eval_set") or {}).get("name") == "tuned":
         data.pop("eval_set")  # the set every run before conf/eval_set/ used: their hashes stay as they were
+    for key, schedule in SCHEDULE_SHAPE_KEYS.items():
+        if guidance.get("schedule") != schedule:
+            guidance.pop(key, None)  # never read: a linear window is the same run whatever decay_to says
     gate = data.get("gate") or {}
     if gate.get("enabled") is False:  # never used: a gate term does not make another run without the gate
         data["gate"] = {"name": gate.get("name"), "enabled": False}

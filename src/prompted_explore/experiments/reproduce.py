@@ -49,10 +49,10 @@ from prompted_explore.analysis.table import (
     to_markdown,
     write_table,
 )
-from prompted_explore.core.config_compose import compose_train
 from prompted_explore.core.project import ROOT
 from prompted_explore.core.run_environment import write_meta
 from prompted_explore.experiments.grids import WINDOW_GUIDES, paper_seeds, table_methods, window_t_guides
+from prompted_explore.run.config_compose import compose_train
 from prompted_explore.tracking.mlflow_store import configured_tracking_uri, masked_uri
 
 REFERENCE_RUNS = ROOT / "experiments" / "results" / "reference_policies" / "reference_runs.csv"

@@ -1,6 +1,6 @@
 """The proposer config (``conf/proposer/*.yaml``) as types: one dataclass per proposer kind.
 
-``proposer`` stays an open mapping in the Hydra schema (config_schema.TrainConf), so that the composed
+``proposer`` stays an open mapping in the Hydra schema (run.config_schema.TrainConf), so that the composed
 config — and with it every run's config hash — holds exactly what the YAML says; ``proposer_conf``
 checks it against its kind's dataclass (unknown keys, missing keys and wrong types fail, naming the key) at
 the run's start and in ``factory.build_proposer``. The values live in the YAML alone: a field here has no

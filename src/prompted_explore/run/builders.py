@@ -4,6 +4,7 @@ run's metric log."""
 
 from __future__ import annotations
 
+import dataclasses
 import inspect
 from pathlib import Path
 
@@ -41,22 +42,28 @@ def build_env(cfg: DictConfig, training: bool, render_mode: str | None = None):
     return Monitor(env)
 
 
+def runtime_config(runtime: type, group: DictConfig):
+    """The runtime dataclass of a config group, filled with the group's value for each of its fields (the
+    group's schema is that class plus its selectors, run.config_schema.group_schema: the class is the spec)."""
+    params = OmegaConf.to_container(group, resolve=True, throw_on_missing=True)
+    return runtime(**{f.name: params[f.name] for f in dataclasses.fields(runtime)})
+
+
 def shaping_config(cfg: DictConfig) -> PushFirstConfig:
     """Eq. (1)'s coefficients from the shaping group (every field, no defaults in code)."""
-    params = OmegaConf.to_container(cfg.shaping, resolve=True, throw_on_missing=True)
-    return PushFirstConfig(**{k: v for k, v in params.items() if k not in ("name", "enabled")})
+    return runtime_config(PushFirstConfig, cfg.shaping)
 
 
 def gate_config(cfg: DictConfig) -> GateConfig:
-    """The gate's terms from the gate group, its discount the method's (``algo.gamma``)."""
-    g = cfg.gate
-    return GateConfig(k_prog=g.k_prog, k_grasp=g.k_grasp, gamma=cfg.algo.gamma, target_grasp_rate=g.target_grasp_rate,
-                      dual_lr=g.dual_lr, lambda_init=g.lambda_init, clearance=g.clearance, mode_prior=g.mode_prior)
+    """The gate's terms from the gate group (its discount is the learner's: build_gate_env)."""
+    return runtime_config(GateConfig, cfg.gate)
 
 
 def build_gate_env(cfg: DictConfig, low_level, gate_cfg: GateConfig, mixer) -> GateEnv:
-    """The gate's MDP over the unshaped training env (scene files as in training, no Monitor: PPO wraps it)."""
-    return GateEnv(PushGraspEnv(config=OmegaConf.to_container(cfg.env, resolve=True)), low_level, gate_cfg, mixer)
+    """The gate's MDP over the unshaped training env (scene files as in training, no Monitor: PPO wraps it),
+    its progress term discounted with the method's ``algo.gamma``, PPO's own."""
+    env = PushGraspEnv(config=OmegaConf.to_container(cfg.env, resolve=True))
+    return GateEnv(env, low_level, gate_cfg, gamma=cfg.algo.gamma, mixer=mixer)
 
 
 def build_mixer(cfg: DictConfig, output_dir: Path):
@@ -67,7 +74,7 @@ def build_mixer(cfg: DictConfig, output_dir: Path):
     seeds = RunSeeds.of(cfg.seed)
     proposer = build_proposer(OmegaConf.to_container(cfg.proposer, resolve=True), output_dir, seed=seeds.proposer,
                               cache_path=cfg.paths.get("proposal_cache"))
-    schedule = EpsilonSchedule(cfg.guidance.t_guide, cfg.guidance.eps0, cfg.guidance.schedule)
+    schedule = runtime_config(EpsilonSchedule, cfg.guidance)
     return EpsilonGreedyMixer(proposer, schedule, seed=seeds.mixer), proposer
 
 
@@ -128,6 +135,6 @@ def build_gate(cfg: DictConfig, env: GateEnv) -> PPO:
     prior = env.cfg.mode_prior
     policy, extra = ("MlpPolicy", {}) if prior is None else (ModePriorPolicy, {"mode_prior": prior})
     kwargs = sb3_kwargs(PPO, cfg.algo.ppo, seed=RunSeeds.of(cfg.seed).learner, device="cpu", verbose=0,
-                        gamma=cfg.algo.gamma)  # the gate's discount is the method's (potential-based shaping)
+                        gamma=env.gamma)  # PPO discounts as the progress term does (potential-based shaping)
     kwargs["policy_kwargs"].update(extra)
     return PPO(policy, Monitor(env), **kwargs)

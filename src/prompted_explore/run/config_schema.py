@@ -1,46 +1,44 @@
 """Structured config schemas registered in Hydra's ConfigStore: a typo fails at compose time.
 
 Types only: every value lives once, in the group's YAML under conf/ (a field here is MISSING unless
-its absence means something, like ``algo.ppo`` or the optional paths). ``env`` and ``proposer`` stay
-open mappings; their own builders check them (``PushGraspEnv``'s config, ``guidance.proposer_conf``).
+its absence means something, like ``algo.ppo`` or the optional paths). A group with a runtime config
+dataclass (guidance: ``EpsilonSchedule``, shaping: ``PushFirstConfig``, gate: ``GateConfig``) takes its schema from it (``group_schema``),
+so the runtime class is the one spec and the builders fill it from the group (``run.builders``). ``env`` and
+``proposer`` stay open mappings; their own builders check them (``PushGraspEnv``'s config,
+``guidance.proposer_conf``). In ``run/`` because the runtime classes live in the layers below it.
 """
 
 from __future__ import annotations
 
-from dataclasses import dataclass, field
-from typing import Any, Optional
+from dataclasses import dataclass, field, fields, make_dataclass
+from typing import Any, Optional, get_type_hints
 
 from hydra.core.config_store import ConfigStore
 from omegaconf import MISSING
 
-
-@dataclass
-class ShapingConf:
-    """Types only: the values live in conf/shaping/push_first.yaml (shaping.PushFirstConfig, built from
-    them by run.builders.shaping_config, has no defaults either); absent with shaping=none."""
-
-    name: str = MISSING  # none | push_first | push_first_v0 | push_goal
-    enabled: bool = False
-    lambda_0: float = MISSING
-    tau_cut: float = MISSING
-    n_push: int = MISSING
-    kappa_0: float = MISSING
-    kappa_tax: float = MISSING
-    b_grasp: int = MISSING
-    w_time: float = MISSING
-    lambda_time: float = MISSING
-    eta: float = MISSING
-    t_max: int = MISSING
-    w_ws: float = MISSING
-    push_bonus: str = MISSING  # early (Eq. (1)) | unblocking (shaping/push_first.py)
+from prompted_explore.agents.ppo_gate import GateConfig
+from prompted_explore.guidance.schedule import EpsilonSchedule
+from prompted_explore.shaping import PushFirstConfig
 
 
-@dataclass
-class GuidanceConf:
-    name: str = MISSING
-    t_guide: int = MISSING  # env steps; 0 disables guidance
-    eps0: float = MISSING
-    schedule: str = MISSING  # linear | exponential | step | constant
+def group_schema(schema_name: str, runtime: type, /, **own: tuple[type, Any]) -> type:
+    """The Hydra schema of a config group whose runtime config is the dataclass ``runtime``: its fields
+    (every one MISSING here, as it has no default there) plus the group's ``own`` fields (name: (type,
+    default)), which select the group's behaviour rather than configure it. One spec: a field added to the
+    runtime class is a key of the group, typed, with no second list to keep in step."""
+    hints = get_type_hints(runtime)
+    selectors = [(key, typ, default) for key, (typ, default) in own.items()]
+    schema = make_dataclass(schema_name, selectors + [(f.name, hints[f.name], MISSING) for f in fields(runtime)])
+    schema.__module__ = __name__  # it is this module's (make_dataclass would name ``types``)
+    return schema
+
+
+# name: none | push_first | push_first_v0 | push_goal; the terms are absent with shaping=none
+ShapingConf = group_schema("ShapingConf", PushFirstConfig, name=(str, MISSING), enabled=(bool, False))
+
+
+# name: window | off; t_guide: env steps, 0 disables guidance
+GuidanceConf = group_schema("GuidanceConf", EpsilonSchedule, name=(str, MISSING))
 
 
 @dataclass
@@ -111,19 +109,10 @@ class PathsConf:
     eval_scenes: Optional[str] = None  # scene files of the final evaluation (budget.eval_scene_files)
 
 
-@dataclass
-class GateConf:
-    name: str = MISSING  # none | ppo
-    enabled: bool = MISSING
-    k_prog: float = MISSING
-    k_grasp: float = MISSING
-    target_grasp_rate: Optional[float] = MISSING  # None: the low level's own rate in the same states
-    dual_lr: float = MISSING
-    lambda_init: float = MISSING
-    clearance: float = MISSING
-    mode_prior: Optional[float] = MISSING  # P(untrained gate picks the low level's mode); None: uniform start
-    low_level: Optional[str] = MISSING  # path to a SAC .zip or runs:/<run_id>/model.zip; None: train it first
-    low_level_fraction: float = MISSING  # share of the budget for the low-level SAC when it is trained here
+# name: none | ppo | ppo_uniform; the low level: a path to a SAC .zip or runs:/<run_id>/model.zip, None: trained first on low_level_fraction
+# of the budget (run.phases)
+GateConf = group_schema("GateConf", GateConfig, name=(str, MISSING), enabled=(bool, MISSING),
+                        low_level=(Optional[str], MISSING), low_level_fraction=(float, MISSING))
 
 
 @dataclass

@@ -11,8 +11,8 @@ from pathlib import Path
 
 from omegaconf import DictConfig, open_dict
 
-from prompted_explore.core.config_schema import register
 from prompted_explore.core.project import CONF, ROOT
+from prompted_explore.run.config_schema import register
 
 
 def compose_train(overrides: list[str] | tuple[str, ...] = (), hydra_config: bool = False) -> DictConfig:
