@@ -189,7 +189,7 @@ def test_factory_scopes_the_cache_key_and_places_the_cache(tmp_path):
 
 def test_the_proposer_values_live_in_the_yaml_alone():
     """No second set of defaults: a key the YAML leaves out fails naming it (the typed config has no value of
-    its own), except the two no shipped file states (endpoint, and the embedded block of an API model)."""
+    its own), except an absence: the embedded block of an API model."""
     import dataclasses
 
     from omegaconf import MISSING
@@ -199,7 +199,7 @@ def test_the_proposer_values_live_in_the_yaml_alone():
 
     defaults = {(cls.__name__, f.name) for cls in (*KINDS.values(), EmbeddedConf) for f in dataclasses.fields(cls)
                 if f.default is not MISSING}
-    assert defaults == {("LLMProposerConf", "endpoint"), ("LLMProposerConf", "embedded")}
+    assert defaults == {("LLMProposerConf", "embedded")}
     cfg = load_proposer_config("embedded")
     del cfg["num_retries"]
     with pytest.raises(ValueError, match="num_retries"):

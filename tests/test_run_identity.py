@@ -143,6 +143,14 @@ def test_a_schedules_shape_key_identifies_only_the_runs_of_that_schedule():
     assert config_hash(_compose(["experiment=llm_sac_shaping", "guidance.schedule=step", "guidance.steps=2"])) != config_hash(step)
 
 
+def test_the_chat_endpoint_as_a_yaml_key_keeps_every_llm_runs_hash():
+    """proposer.endpoint is a YAML key since 2026-12-17 (it was a code default, chat): chat is the run it was
+    before; the text endpoint is another run."""
+    base = _compose(["experiment=llm_sac_shaping"])
+    assert base.proposer.endpoint == "chat" and "endpoint" not in identity(base)["proposer"]
+    assert config_hash(_compose(["experiment=llm_sac_shaping", "proposer.endpoint=text"])) != config_hash(base)
+
+
 def test_a_broken_identity_file_gives_a_clear_error_and_auto_sets_it_aside(tmp_path):
     """A half-written or hand-edited identity.json: resume=true refuses it naming the file; resume=auto
     never continues its checkpoint but keeps it aside."""

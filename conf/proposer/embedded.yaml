@@ -3,6 +3,7 @@
 # constrained to the primitive u selected (chosen on experiments/eval_proposer.py, README); the compact prompt.
 kind: llm
 model: embedded/gemma-3-270m
+endpoint: chat             # chat (messages) | text (one flattened prompt: base models behind /v1/completions)
 api_base: null
 api_key_env: null
 prompt: compact_v1

@@ -1,6 +1,7 @@
 # The paper's proposer: GPT-4o mini through litellm. Needs OPENAI_API_KEY (checked at start-up).
 kind: llm
 model: gpt-4o-mini
+endpoint: chat             # chat (messages) | text (one flattened prompt: base models behind /v1/completions)
 api_base: null
 api_key_env: OPENAI_API_KEY
 prompt: full_v1

@@ -4,6 +4,7 @@
 # e.g. python -m llama_cpp.server --model <gguf> --port 8011, then proposer.api_base=http://127.0.0.1:8011/v1
 kind: llm
 model: openai/local-model
+endpoint: chat             # chat (messages) | text (one flattened prompt: base models behind /v1/completions)
 api_base: http://127.0.0.1:8011/v1
 api_key_env: null          # name a variable here if the server wants a key
 prompt: compact_v1

@@ -71,7 +71,7 @@ def identity(cfg: DictConfig) -> dict:
     """The resolved config without the volatile keys (paths, logging, resume, Hydra, run name) and
     without what the run never uses: the proposer of an unguided run, the gate's terms of a run
     without the gate, a schedule's shape key under another schedule — and without the default evaluation
-    set (``eval_set=tuned``). Each of these rules keeps the hashes of the runs from before the key existed."""
+    set (``eval_set=tuned``) and the default chat endpoint. Each of these rules keeps the hashes of the runs from before the key existed."""
     # drop the volatile keys before resolving: the same identity comes out inside a Hydra run and from a
     # plain compose (reproduce-table), where ${hydra:...} paths do not resolve
     kept = OmegaConf.create({k: cfg[k] for k in cfg if k not in VOLATILE})
@@ -80,6 +80,8 @@ def identity(cfg: DictConfig) -> dict:
     guidance = data.get("guidance") or {}
     if not is_guided(guidance):
         data.pop("proposer", None)  # never called: a proposer setting does not make another unguided run
+    if (data.get("proposer") or {}).get("endpoint") == "chat":
+        data["proposer"].pop("endpoint")  # the endpoint of every LLM run before it was a YAML key (2026-12-17)
     embedded = (data.get("proposer") or {}).get("embedded")
     if isinstance(embedded, dict) and "n_threads" in embedded:
         embedded["n_threads"] = THREADS_IN_IDENTITY  # the thread count changes no answer: not part of what a run is

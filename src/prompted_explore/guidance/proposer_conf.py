@@ -4,7 +4,8 @@
 config — and with it every run's config hash — holds exactly what the YAML says; ``proposer_conf``
 checks it against its kind's dataclass (unknown keys, missing keys and wrong types fail, naming the key) at
 the run's start and in ``factory.build_proposer``. The values live in the YAML alone: a field here has no
-default (``MISSING``) unless no shipped file states it (``endpoint``, ``embedded``); a library caller starts
+default (``MISSING``) unless its absence means something (``embedded``: no embedded block for a model that is not
+the embedded one); a library caller starts
 from ``factory.load_proposer_config(name)`` and changes what it needs.
 """
 
@@ -31,8 +32,8 @@ class EmbeddedConf:
 @dataclass
 class LLMProposerConf:
     """Any model litellm can call: the embedded one, an OpenAI-compatible server, an API. Every value comes from
-    the YAML (conf/proposer/); the two defaults here are what no shipped file states: the chat endpoint, and no
-    ``embedded`` block for a model that is not the embedded one."""
+    the YAML (conf/proposer/); the one default here is an absence: no ``embedded`` block for a model that is not
+    the embedded one."""
 
     kind: str = MISSING
     model: str = MISSING
@@ -48,7 +49,7 @@ class LLMProposerConf:
     max_calls: Optional[int] = MISSING  # call budget per run
     max_cost_usd: Optional[float] = MISSING  # cost budget per run
     cache: bool = MISSING
-    endpoint: str = "chat"  # chat | text (text-completion endpoints, base models)
+    endpoint: str = MISSING  # chat | text (text-completion endpoints, base models)
     embedded: Optional[EmbeddedConf] = None
 
 
