@@ -87,7 +87,25 @@ def test_cli_writes_the_table(tmp_path):
     assert list(df["metric"]) == list(stats.METRICS)
     assert df.loc[0, "diff_a_minus_b"] == pytest.approx(0.1)
     md = (tmp_path / "comparisons.md").read_text()
-    assert "| a | b | final success | 3 | 81.0 | 71.0 | 10.0 ± 0.0 | 0.000 |" in md  # a constant gap: p = 0
+    assert "| a | b | final success | 3 | 81.0 | 71.0 | 10.0 ± 0.0 | 0.000 | – |" in md  # a constant gap: p = 0
+    assert df["p_holm"].isna().all()  # no family declared: nothing was a pre-registered test
+
+
+def test_the_declared_family_is_holm_adjusted_on_its_primary_metrics_only(tmp_path):
+    rng = np.random.default_rng(0)
+    rows = [(m, s, v + 0.05 * rng.standard_normal(), 5000 + 3000 * rng.standard_normal() + 2000 * (m == "c"), 0.6)
+            for m, v in (("a", 0.8), ("b", 0.7), ("c", 0.75)) for s in range(5)]
+    _runs(rows).to_csv(tmp_path / "runs.csv", index=False)
+    assert stats.main(["--runs-csv", str(tmp_path / "runs.csv"), "--pairs", "a:b", "a:c", "c:b", "--family", "a:b", "a:c",
+                       "--reps", "200", "--out", str(tmp_path)]) == 0
+    df = pd.read_csv(tmp_path / "comparisons.csv")
+    tested = df["a"].eq("a") & df["metric"].isin(stats.PRIMARY_METRICS)
+    assert tested.sum() == 4
+    assert df.loc[tested, "p_holm"].tolist() == pytest.approx(stats.holm(df.loc[tested, "p_paired_t"].tolist()))
+    assert (df.loc[tested, "p_holm"] >= df.loc[tested, "p_paired_t"]).all()
+    assert df.loc[~tested, "p_holm"].isna().all()  # AUC and the untested pair c:b stay unadjusted, marked so
+    with pytest.raises(ValueError, match=r"family pairs \['b:a'\] are not among --pairs"):
+        stats.main(["--runs-csv", str(tmp_path / "runs.csv"), "--pairs", "a:b", "--family", "b:a", "--out", str(tmp_path)])
 
 
 def test_holm_adjusts_a_family_of_p_values():

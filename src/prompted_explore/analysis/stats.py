@@ -13,6 +13,10 @@ and the probability of improvement are taken on the negated steps (P(A better) i
 
     python -m prompted_explore.analysis.stats --runs-csv experiments/results/attribution/runs.csv \
         --pairs llm_sac_shaping:heuristic_sac_shaping llm_sac_shaping:sac_shaping --out DIR
+
+A pre-registered family of tests (``--family``: pairs whose final success and sustained steps to 0.7 are the
+primary tests, as P1–P4 of experiments/protocols/confirm.md) gets Holm–Bonferroni adjusted p-values in
+``p_holm``; every other row is reported unadjusted (``p_holm`` empty): it was not a test the protocol made.
 """
 
 from __future__ import annotations
@@ -151,9 +155,16 @@ def holm(p_values: list[float]) -> list[float]:
     return adjusted
 
 
+PRIMARY_METRICS = ("final success", "sustained steps to 0.7")  # the protocol's tested metrics; AUC is secondary
+
+
 def comparisons(runs: pd.DataFrame, pairs: list[tuple[str, str]], censor_at: float,
-                reps: int = BOOTSTRAP_REPS) -> pd.DataFrame:
-    """Every pair on every metric, one row each (the CSV the report is built from)."""
+                reps: int = BOOTSTRAP_REPS, family: list[tuple[str, str]] = ()) -> pd.DataFrame:
+    """Every pair on every metric, one row each (the CSV the report is built from); ``family``'s pairs on
+    ``PRIMARY_METRICS`` are one family of tests, Holm-adjusted together (``p_holm``, NaN outside it)."""
+    missing = [f"{a}:{b}" for a, b in family if (a, b) not in pairs]
+    if missing:
+        raise ValueError(f"family pairs {missing} are not among --pairs; a tested pair must be compared")
     rows = []
     for a, b in pairs:
         for metric in METRICS:
@@ -165,7 +176,13 @@ def comparisons(runs: pd.DataFrame, pairs: list[tuple[str, str]], censor_at: flo
                          "iqm_a": c.iqm_a[0], "iqm_a_lo": c.iqm_a[1], "iqm_a_hi": c.iqm_a[2],
                          "iqm_b": c.iqm_b[0], "iqm_b_lo": c.iqm_b[1], "iqm_b_hi": c.iqm_b[2],
                          "poi_a_better": c.poi[0], "poi_lo": c.poi[1], "poi_hi": c.poi[2]})
-    return pd.DataFrame(rows)
+    df = pd.DataFrame(rows)
+    primary = np.array([(a, b) in family and m in PRIMARY_METRICS for a, b, m in zip(df["a"], df["b"], df["metric"])],
+                       dtype=bool)
+    df["p_holm"] = np.nan
+    if primary.any():
+        df.loc[primary, "p_holm"] = holm(df.loc[primary, "p_paired_t"].tolist())
+    return df
 
 
 def _fmt(v: float, metric: str) -> str:
@@ -176,13 +193,15 @@ def _fmt(v: float, metric: str) -> str:
 
 def to_markdown(df: pd.DataFrame) -> str:
     """The comparison table: success in %, steps in env steps, AUC in success-rate units."""
-    lines = ["| A | B | metric | n | A | B | A − B (95 % t-CI) | paired t p | seeds A better | IQM A [95 % CI] | "
-             "IQM B [95 % CI] | P(A better) [95 % CI] |", "|---" * 12 + "|"]
+    lines = ["| A | B | metric | n | A | B | A − B (95 % t-CI) | paired t p | Holm p (tested family) | seeds A better | "
+             "IQM A [95 % CI] | IQM B [95 % CI] | P(A better) [95 % CI] |", "|---" * 13 + "|"]
     for r in df.itertuples():
         m = r.metric
+        holm_p = "–" if math.isnan(getattr(r, "p_holm", math.nan)) else f"{r.p_holm:.3f}"
         lines.append(
             f"| {r.a} | {r.b} | {m} | {r.n} | {_fmt(r.mean_a, m)} | {_fmt(r.mean_b, m)} | "
-            f"{_fmt(r.diff_a_minus_b, m)} ± {_fmt(r.diff_ci95, m)} | {r.p_paired_t:.3f} | {r.a_better_seeds}/{r.n} | "
+            f"{_fmt(r.diff_a_minus_b, m)} ± {_fmt(r.diff_ci95, m)} | {r.p_paired_t:.3f} | {holm_p} | "
+            f"{r.a_better_seeds}/{r.n} | "
             f"{_fmt(r.iqm_a, m)} [{_fmt(r.iqm_a_lo, m)}, {_fmt(r.iqm_a_hi, m)}] | "
             f"{_fmt(r.iqm_b, m)} [{_fmt(r.iqm_b_lo, m)}, {_fmt(r.iqm_b_hi, m)}] | "
             f"{r.poi_a_better:.2f} [{r.poi_lo:.2f}, {r.poi_hi:.2f}] |")
@@ -193,13 +212,16 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs-csv", nargs="+", required=True, type=Path)
     ap.add_argument("--pairs", nargs="+", required=True, help="A:B, e.g. llm_sac_shaping:heuristic_sac_shaping")
+    ap.add_argument("--family", nargs="*", default=[], help="A:B pairs whose final success and sustained steps "
+                    "are the pre-registered tests (Holm-adjusted together)")
     ap.add_argument("--censor-at", type=float, default=30_000, help="steps given to a run that never sustains 0.7")
     ap.add_argument("--reps", type=int, default=BOOTSTRAP_REPS, help="bootstrap replications")
     ap.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
     runs = pd.concat([pd.read_csv(p) for p in args.runs_csv], ignore_index=True)
     pairs = [tuple(p.split(":", 1)) for p in args.pairs]
-    df = comparisons(runs, pairs, args.censor_at, args.reps)
+    family = [tuple(p.split(":", 1)) for p in args.family]
+    df = comparisons(runs, pairs, args.censor_at, args.reps, family)
     args.out.mkdir(parents=True, exist_ok=True)
     df.to_csv(args.out / "comparisons.csv", index=False)
     (args.out / "comparisons.md").write_text(to_markdown(df) + "\n")
