@@ -1,6 +1,9 @@
 """Benchmark the embedded model's greedy decoding policies on the compact prompt.
 
     python experiments/bench_lookup.py [--per-level 10] [--repeats 2] [--threads 2] [--json] [--out DIR]
+    # a decoder change re-checked against committed plain-greedy answers, without rerunning the slow plain policy:
+    python experiments/bench_lookup.py --per-level 67 --repeats 1 --threads 1 --policies lookup_pruned lookup_pruned_keys \
+        --reference experiments/results/proposer/bench_lookup_2026-12-17/answers.json
 
 Decoding policies of ``guidance.embedded.lookup_decoding.LookupGenerator`` on two llama contexts, interleaved
 scene by scene in one process (the machine's speed drifts; side by side is the only fair way):
@@ -21,7 +24,8 @@ scene by scene in one process (the machine's speed drifts; side by side is the o
 Each policy has its own llama context, so before every timed call its KV cache holds the previous scene's
 prompt, as in training (the next call evaluates the tokens after their common prefix). Prints per
 policy the median and 95th-percentile latency, forward passes and logits rows per answer, and how
-many answers equal plain greedy decoding; with --json the last line is one JSON object.
+many answers equal plain greedy decoding (this run's ``plain`` policy, or ``--reference``'s plain answers for the
+same prompts: refused if the prompts differ); with --json the last line is one JSON object.
 """
 
 from __future__ import annotations
@@ -46,7 +50,7 @@ from prompted_explore.guidance.embedded import flatten, model_path
 from prompted_explore.guidance.embedded.lookup_decoding import KeyConstraint, LookupGenerator
 from prompted_explore.guidance.embedded.model import load_llama
 from prompted_explore.guidance.embedded.pruned_vocab import prepare
-from prompted_explore.guidance.prompt import PromptTemplate, vocabulary_text
+from prompted_explore.guidance.prompt import PromptTemplate
 
 ROOT = Path(__file__).resolve().parents[1]
 POLICIES = {
@@ -72,15 +76,31 @@ def scene_prompts(per_level: int, template: str, env_name: str) -> tuple[list[st
     return prompts, statics.pop()
 
 
-def contexts(threads: int) -> tuple[dict, object]:
+ALL_POLICIES = (*POLICIES, "lookup_pruned", "lookup_pruned_keys", "lookup_pruned_keys_static_only")
+
+
+def contexts(threads: int, template: str, policies: tuple[str, ...] = ALL_POLICIES) -> tuple[dict, object]:
     """One llama context per policy (each sees the prompts in training's order, so its KV cache holds the
-    previous scene's prompt), the full model or the pruned copy; and the pruned vocabulary to close."""
-    path, vocab = prepare(model_path(), vocabulary_text())
-    gens = {name: LookupGenerator(load_llama(model_path(), 2048, threads, 0), **pol) for name, pol in POLICIES.items()}
+    previous scene's prompt), the full model or the pruned copy over ``template``'s vocabulary; and the pruned
+    vocabulary to close."""
+    path, vocab = prepare(model_path(), PromptTemplate.load(template).vocabulary_text())
+    gens = {name: LookupGenerator(load_llama(model_path(), 2048, threads, 0), **pol) for name, pol in POLICIES.items()
+            if name in policies}
     for name, constraint in (("lookup_pruned", None), ("lookup_pruned_keys", KeyConstraint()),
                              ("lookup_pruned_keys_static_only", KeyConstraint())):
-        gens[name] = LookupGenerator(load_llama(path, 2048, threads, 0), vocab=vocab, constraint=constraint)
+        if name in policies:
+            gens[name] = LookupGenerator(load_llama(path, 2048, threads, 0), vocab=vocab, constraint=constraint)
     return gens, vocab
+
+
+def reference_answers(path: Path | None, prompts: list[str]) -> list[str] | None:
+    """The plain-greedy answers of an earlier run's answers.json, for exactly these prompts."""
+    if path is None:
+        return None
+    ref = json.loads(path.read_text())
+    if ref["prompts"] != prompts:
+        raise SystemExit(f"--reference {path}: its prompts are not this run's (same --per-level, --template, --env?)")
+    return ref["answers"]["plain"]
 
 
 def main() -> None:
@@ -90,13 +110,19 @@ def main() -> None:
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--template", default="compact_v1")
     ap.add_argument("--json", action="store_true")
+    ap.add_argument("--policies", nargs="+", choices=ALL_POLICIES, default=list(ALL_POLICIES))
+    ap.add_argument("--reference", type=Path, default=None,
+                    help="answers.json whose plain answers are the reference (else this run's plain policy)")
     ap.add_argument("--out", type=Path, default=None, help="also write the prompts and every policy's answers here")
     ap.add_argument("--env", default="push_grasp", help="a conf/env/ environment: push_grasp (the training default); figures recorded before 2026-12-17 used push_grasp_world, the then-bare PushGraspEnv()")
     args = ap.parse_args()
 
     t_start = time.time()
     prompts, static = scene_prompts(args.per_level, args.template, args.env)
-    gens, vocab = contexts(args.threads)
+    reference = reference_answers(args.reference, prompts)
+    if reference is None and "plain" not in args.policies:
+        ap.error("without --reference the plain policy is the reference: include it in --policies")
+    gens, vocab = contexts(args.threads, args.template, tuple(args.policies))
     n_static = len(vocab.tokenize(static.encode("utf-8"), add_bos=True, special=False))
     for gen in gens.values():
         gen.generate(prompts[-1], 64)  # fill each context's KV cache (not timed)
@@ -118,7 +144,7 @@ def main() -> None:
     for gen in gens.values():
         gen.llm.close()
     vocab.close()
-    result = report(prompts, args, lat, passes, rows, answers)
+    result = report(prompts, args, lat, passes, rows, answers, reference or answers["plain"])
     if args.out is not None:
         args.out.mkdir(parents=True, exist_ok=True)
         (args.out / "answers.json").write_text(json.dumps({"prompts": prompts, "answers": answers}, indent=1) + "\n")
@@ -129,7 +155,7 @@ def main() -> None:
         print(json.dumps(result))
 
 
-def report(prompts, args, lat, passes, rows, answers) -> dict:
+def report(prompts, args, lat, passes, rows, answers, plain) -> dict:
     """Print the table; return it as a dict. The plain-greedy reference: the full model's plain policy;
     the pruned policies answer over the pruned vocabulary, which holds every token a plain answer used."""
     result = {}
@@ -137,7 +163,7 @@ def report(prompts, args, lat, passes, rows, answers) -> dict:
     print("| policy | latency p50 / p95 (s) | passes / answer | logits rows / answer | equal to plain greedy |")
     print("|---|---|---|---|---|")
     for name in lat:
-        same = sum(a == b for a, b in zip(answers[name], answers["plain"]))
+        same = sum(a == b for a, b in zip(answers[name], plain))
         r = dict(latency_p50_s=round(statistics.median(lat[name]), 4),
                  latency_p95_s=round(float(np.percentile(lat[name], 95)), 4),
                  passes=statistics.median(passes[name]), rows=statistics.median(rows[name]),

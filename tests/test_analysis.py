@@ -399,3 +399,43 @@ def test_the_gate_forks_where_its_low_level_phase_ends():
                          "params.budget.total_steps": ["30000", "30000"]})
     assert gate_fork_steps(runs) == {"llm_sac_ppo_gate": 21000.0}
     assert gate_fork_steps(runs[runs["tags.method"] == "sac_shaping"]) == {}
+
+
+def test_an_embedded_llm_run_of_another_llama_build_is_neither_done_nor_shown(tmp_path):
+    """A real store: an LLM-guided run tagged with this install's llama build counts; the same config made on the
+    earlier build (LLAMAFILE/REPACK on, or no feature tag: before the tag existed) is relaunched and left out of the
+    tables; runs that never asked the embedded model count whatever their build; --llm-build any counts all."""
+    import mlflow
+
+    from prompted_explore.experiments import llm_build, reproduce
+
+    uri = f"sqlite:///{tmp_path}/mlflow.db"
+    mlflow.set_tracking_uri(uri)
+    exp = mlflow.create_experiment("prompted-explore")
+    build = llm_build.this_build()
+    old_features = build[llm_build.FEATURES_TAG].rstrip("|") + "| LLAMAFILE = 1 | REPACK = 1 |"
+    llm = {"proposer.kind": "llm", "proposer.model": "embedded/gemma-3-270m", "guidance.name": "window",
+           "guidance.t_guide": "5000"}
+    unguided = {"proposer.kind": "llm", "proposer.model": "embedded/gemma-3-270m", "guidance.name": "False",
+                "guidance.t_guide": "0"}
+    heuristic = {"proposer.kind": "heuristic", "guidance.name": "window", "guidance.t_guide": "5000"}
+    stored = [("new", llm, {"runtime.llama_cpu_features": build[llm_build.FEATURES_TAG]}),
+              ("old", llm, {"runtime.llama_cpu_features": old_features}),
+              ("untagged", llm, {}),
+              ("sac", unguided, {"runtime.llama_cpu_features": old_features}),
+              ("heur", heuristic, {})]
+    for h, params, tags in stored:
+        with mlflow.start_run(experiment_id=exp):
+            mlflow.log_params(params)
+            mlflow.set_tags({"method": h, "seed": "0", "config_hash": h,
+                             "runtime.version.llama-cpp-python": build[llm_build.VERSION_TAG], **tags})
+    planned = {(h, 0, ()): h for h, _, _ in stored}
+    assert sorted(j[0] for j in reproduce.missing_runs(uri, "prompted-explore", planned)) == ["old", "untagged"]
+    assert reproduce.missing_runs(uri, "prompted-explore", planned, "any") == []
+    counted = reproduce.stored_runs(uri, "prompted-explore")
+    assert sorted(counted["tags.method"]) == ["heur", "new", "sac"]
+    other_version = {**build, llm_build.VERSION_TAG: "0.0.1"}  # same features, another llama-cpp-python release
+    kept, left_out = llm_build.counted_runs(load_runs(uri, "prompted-explore"), "current", other_version)
+    assert left_out == 3 and sorted(kept["tags.method"]) == ["heur", "sac"]
+    with pytest.raises(ValueError, match="llm_build='newest'"):
+        llm_build.counted_runs(counted, "newest")

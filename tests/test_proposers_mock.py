@@ -174,17 +174,45 @@ def test_factory_scopes_the_cache_key_and_places_the_cache(tmp_path):
     embedded = build_proposer(load_proposer_config("embedded"), tmp_path / "emb")
     name, size = embedded.cache_scope["weights"].rsplit(":", 1)
     assert name.endswith(".gguf") and int(size) > 100_000_000  # the weights file names the embedded model
+    # and the build whose kernels compute its logits (the earlier build's answers differ: issue 25.1)
+    assert embedded.cache_scope["kernels"].startswith("llama-cpp-python 0.") and "AVX2 = 1" in embedded.cache_scope["kernels"]
     # greedy answers from the pruned-vocabulary copy are cached apart from the full model's
     assert embedded.cache_scope["vocab"].startswith("pruned:")
     full_cfg = load_proposer_config("embedded")
     full_cfg["embedded"] = {**full_cfg["embedded"], "pruned_vocab": False}
     full = build_proposer(full_cfg, tmp_path / "emb_full")
     assert "vocab" not in full.cache_scope and full.cache_scope["weights"] == embedded.cache_scope["weights"]
+    other = build_proposer({**load_proposer_config("embedded"), "prompt": "full_v1"}, tmp_path / "emb_full_v1")
+    assert other.cache_scope["vocab"] != embedded.cache_scope["vocab"]  # each template's answers: its own vocabulary
+    other.close()
     bad = {**full_cfg, "embedded": {**full_cfg["embedded"], "prune": True}}
     with pytest.raises(ValueError, match=r"proposer\.embedded\.prune: Key 'prune' not in 'EmbeddedConf'"):
         build_proposer(bad, tmp_path / "emb_bad")
     for prop in (greedy, sampled, embedded, full):
         prop.close()
+
+
+def test_a_templates_pruned_vocabulary_is_its_own(tmp_path, monkeypatch):
+    """The pruned vocabulary is built from the template in use, so a new template under conf/prompt/ leaves the
+    default prompt's vocabulary (hence its answers and cache entries) unchanged; and the text holds what the
+    model reads: the schema filled in, the examples, the user text and the renderers' words."""
+    from prompted_explore.guidance import prompt as prompt_module
+    from prompted_explore.guidance.prompt import RENDERER_PHRASES, PromptTemplate
+
+    compact = PromptTemplate.load("compact_v1").vocabulary_text()
+    assert compact != PromptTemplate.load("full_v1").vocabulary_text()
+    text = compact.decode()
+    assert "{schema}" not in text and '{"u":0,' in text and PromptTemplate.load("compact_v1").static_text() in text
+    assert all(p in text for p in RENDERER_PHRASES)
+    extra = tmp_path / "prompt"
+    extra.mkdir()
+    for f in prompt_module.PROMPT_DIR.glob("*.yaml"):
+        (extra / f.name).write_bytes(f.read_bytes())
+    (extra / "zebra_v1.yaml").write_text("name: zebra\nversion: 1\nrenderer: compact\nsystem: Zebra giraffe okapi.\n"
+                                         "user: '{scene}'\n")
+    monkeypatch.setattr(prompt_module, "PROMPT_DIR", extra)
+    assert PromptTemplate.load("compact_v1").vocabulary_text() == compact
+    assert b"okapi" in PromptTemplate.load("zebra_v1").vocabulary_text()
 
 
 def test_the_proposer_values_live_in_the_yaml_alone():

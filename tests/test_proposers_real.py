@@ -62,7 +62,7 @@ def test_embedded_answers_are_shared_through_a_project_cache(scenes, tmp_path):
 def test_embedded_schema_constrained_decoding(scenes):
     from prompted_explore.guidance import embedded as emb
 
-    emb.register(n_threads=2, n_ctx=2048, prompt_lookup=True, seed=0, pruned_vocab=True, key_constraint=False)
+    emb.register(n_threads=2, n_ctx=2048, prompt_lookup=True, seed=0, pruned_vocab=True, key_constraint=False, prompt="compact_v1")
     be = _backend(model="embedded/gemma-3-270m", max_tokens=64, response_format="json_schema")
     prop = LLMProposer(be, PromptTemplate.load("compact_v1"))
     p = prop.propose(scenes["low"])
@@ -145,7 +145,7 @@ def test_embedded_model_keeps_to_its_share_of_the_cpus(monkeypatch):
     from prompted_explore.guidance.embedded import CONCURRENT_JOBS_ENV, make_handler, thread_share
 
     monkeypatch.setenv(CONCURRENT_JOBS_ENV, "64")
-    handler = make_handler(n_threads=2, n_ctx=2048, prompt_lookup=True, seed=0, pruned_vocab=True, key_constraint=False)
+    handler = make_handler(n_threads=2, n_ctx=2048, prompt_lookup=True, seed=0, pruned_vocab=True, key_constraint=False, prompt="compact_v1")
     llm = handler._model()
     assert thread_share(2) == 1
     assert llm.n_threads == 1 and llm.n_threads_batch == 1

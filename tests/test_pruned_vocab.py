@@ -10,7 +10,7 @@ from prompted_explore.guidance.embedded import flatten, model_path
 from prompted_explore.guidance.embedded import pruned_vocab as pv
 from prompted_explore.guidance.embedded.lookup_decoding import LookupGenerator
 from prompted_explore.guidance.embedded.model import load_llama
-from prompted_explore.guidance.prompt import PromptTemplate, vocabulary_text
+from prompted_explore.guidance.prompt import PromptTemplate
 
 
 def test_kept_ids_are_specials_numeric_tokens_and_the_covered_ones():
@@ -31,7 +31,7 @@ def full_vocab():
 
 @pytest.fixture(scope="module")
 def pruned(full_vocab):
-    covered = full_vocab.tokenize(vocabulary_text(), add_bos=True, special=False)
+    covered = full_vocab.tokenize(PromptTemplate.load("compact_v1").vocabulary_text(), add_bos=True, special=False)
     return pv.pruned_model(model_path(), covered)
 
 
@@ -97,7 +97,8 @@ def test_provider_falls_back_to_the_full_model_outside_the_vocabulary(caplog):
     from prompted_explore.guidance import embedded
 
     litellm = embedded.import_litellm()
-    handler = embedded.register(n_threads=2, n_ctx=2048, prompt_lookup=True, seed=0, pruned_vocab=True, key_constraint=False)
+    handler = embedded.register(n_threads=2, n_ctx=2048, prompt_lookup=True, seed=0, pruned_vocab=True, key_constraint=False,
+                                 prompt="compact_v1")
     before = handler.outside_vocab_calls
     msgs = [{"role": "user", "content": "Name of a big grey animal with a trunk: the"}]
     out = litellm.completion(model="embedded/gemma-3-270m", messages=msgs, temperature=0.0, max_tokens=6,
@@ -109,7 +110,7 @@ def test_provider_falls_back_to_the_full_model_outside_the_vocabulary(caplog):
 
 def test_cached_files_are_named_by_the_covered_set(tmp_path, monkeypatch, pruned, full_vocab):
     path, _ = pruned
-    covered = full_vocab.tokenize(vocabulary_text(), add_bos=True, special=False)
+    covered = full_vocab.tokenize(PromptTemplate.load("compact_v1").vocabulary_text(), add_bos=True, special=False)
     assert pv.cache_paths(model_path(), np.asarray(covered))[0] == path and ".pruned-" in path.name
     monkeypatch.setenv(pv.CACHE_DIR_ENV, str(tmp_path))
     a = pv.cache_paths(model_path(), np.array([5, 7]))
@@ -127,7 +128,7 @@ def test_a_pruned_copy_that_cannot_be_prepared_leaves_the_full_model_answering(m
 
     monkeypatch.setattr(pv, "prepare", broken)
     handler = embedded.make_handler(n_threads=2, n_ctx=2048, prompt_lookup=True, seed=0, pruned_vocab=True,
-                                    key_constraint=False)
+                                    key_constraint=False, prompt="compact_v1")
     try:
         with caplog.at_level("WARNING"):
             text, n_in, n_out = handler._greedy("Count: 1, 2, 3,", 4)

@@ -11,7 +11,9 @@ SAC + shaping run; ``--guides`` picks some, e.g. the LLM on fewer seeds in a sec
 ``run_identity.config_hash``): only runs without a FINISHED run of the same hash are launched, as one Hydra
 joblib multirun per set of overrides (methods x seeds, ``--n-jobs`` at a time), so a second
 invocation launches nothing. Runs live in ``--runs-dir``/<budget>/<overrides> and are launched with
-``resume=auto``: a reproduction killed midway continues each unfinished run from its last checkpoint. Written to
+``resume=auto``: a reproduction killed midway continues each unfinished run from its last checkpoint. A run that
+asked the embedded LLM counts only if it ran on this install's llama.cpp build (``llm_build``; ``--llm-build any``
+counts every run). Written to
 ``--out``: table1.{md,csv,tex}, time_to_success.{png,pdf}, guidance_window.{png,pdf} with
 window.{md,csv}, ablation.{md,csv,tex}, runs.csv (per-run summary exported from MLflow), summary.md
 and meta.json (command, commit, wall time, seeds, what was launched).
@@ -52,6 +54,8 @@ from prompted_explore.analysis.table import (
 from prompted_explore.core.project import ROOT
 from prompted_explore.core.run_environment import write_meta
 from prompted_explore.experiments.grids import WINDOW_GUIDES, paper_seeds, table_methods, window_t_guides
+from prompted_explore.experiments.llm_build import CHOICES as LLM_BUILDS
+from prompted_explore.experiments.llm_build import counted_runs
 from prompted_explore.run.config_compose import compose_train
 from prompted_explore.tracking.mlflow_store import configured_tracking_uri, masked_uri
 
@@ -92,8 +96,18 @@ def jobs_guides(window_jobs: list[Job]) -> list[str]:
     return [g for g in WINDOW_GUIDES if any(m == g for m, _, _ in window_jobs)]
 
 
-def missing_runs(tracking_uri: str, experiment: str, planned: dict[Job, str]) -> list[Job]:
-    runs = load_runs(tracking_uri, experiment)
+def stored_runs(tracking_uri: str, experiment: str, llm_build: str = "current") -> pd.DataFrame:
+    """The store's FINISHED runs that count for this install (``llm_build.counted_runs``: an embedded-LLM run of
+    another llama build is neither done nor shown)."""
+    runs, other = counted_runs(load_runs(tracking_uri, experiment), llm_build)
+    if other:
+        print(f"{other} embedded-LLM run(s) of another llama.cpp build are not counted (tags runtime.llama_cpu_features, "
+              "runtime.version.llama-cpp-python; --llm-build any counts them)", flush=True)
+    return runs
+
+
+def missing_runs(tracking_uri: str, experiment: str, planned: dict[Job, str], llm_build: str = "current") -> list[Job]:
+    runs = stored_runs(tracking_uri, experiment, llm_build)
     have = set(runs["tags.config_hash"].dropna()) if "tags.config_hash" in runs else set()
     return [job for job, h in planned.items() if h not in have]
 
@@ -151,10 +165,11 @@ def gate_fork_steps(runs: pd.DataFrame) -> dict[str, float]:
 
 
 def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]], planned: dict[Job, str],
-                  out: Path, title: str, references: pd.DataFrame | None = None) -> dict:
-    """Everything from MLflow: per part, the FINISHED runs of its planned hashes; ``references`` (the
-    reference policies' rows, table.reference_runs) join Table I and Fig. 3."""
-    runs = load_runs(tracking_uri, experiment)
+                  out: Path, title: str, references: pd.DataFrame | None = None, llm_build: str = "current") -> dict:
+    """Everything from MLflow: per part, the FINISHED runs of its planned hashes (of this install's llama build,
+    unless ``llm_build`` is any); ``references`` (the reference policies' rows, table.reference_runs) join Table I
+    and Fig. 3."""
+    runs = stored_runs(tracking_uri, experiment, llm_build)
     if "tags.config_hash" not in runs:
         runs = pd.DataFrame(columns=["run_id", "tags.method", "tags.config_hash", "metrics.final/success_rate"])
     runs = runs.drop_duplicates("tags.config_hash", keep="first")  # newest first: one run per config
@@ -263,6 +278,10 @@ def main(argv=None) -> int:
     ap.add_argument("--reference-runs", default="auto",
                     help="the reference policies' reference_runs.csv for Table I and Fig. 3; auto: the committed one "
                          "for the paper profile on the tuned evaluation set; none: leave them out")
+    ap.add_argument("--llm-build", choices=LLM_BUILDS, default="current",
+                    help="current: an embedded-LLM run counts only if it ran on this install's llama.cpp build (others "
+                         "are relaunched and left out of the tables); any: count every run (a store made with another "
+                         "install on purpose)")
     ap.add_argument("overrides", nargs="*", help="extra Hydra overrides applied to every run (part of its identity)")
     args = ap.parse_args(argv)
     profile = dict(PROFILES[args.profile])
@@ -275,7 +294,7 @@ def main(argv=None) -> int:
     prepare_store(args.tracking_uri, args.experiment)
     jobs = planned_jobs(profile, args.parts)
     planned = planned_hashes(profile, [j for js in jobs.values() for j in js], args.overrides)
-    missing = missing_runs(args.tracking_uri, args.experiment, planned)
+    missing = missing_runs(args.tracking_uri, args.experiment, planned, args.llm_build)
     print(json.dumps({"planned": len(planned), "missing": [list(m) for m in missing]}), flush=True)
     if args.dry_run:
         return 0
@@ -284,7 +303,7 @@ def main(argv=None) -> int:
         launch(missing, profile, args.overrides, args.tracking_uri, args.n_jobs, args.runs_dir)
     out = args.out or ROOT / "experiments" / "results" / args.profile
     build_outputs(args.tracking_uri, args.experiment, jobs, planned, out, f"{args.profile} profile",
-                  references=references_for(args.reference_runs, profile, args.overrides))
+                  references=references_for(args.reference_runs, profile, args.overrides), llm_build=args.llm_build)
     write_meta(out, "python -m prompted_explore.experiments.reproduce " + masked_uri(" ".join(argv if argv is not None else sys.argv[1:])),
                ROOT, profile=args.profile, parts=args.parts, seeds=profile["seeds"], planned_runs=len(planned),
                launched=[] if args.build_only else [list(m) for m in missing],

@@ -6,10 +6,11 @@ import hashlib
 from pathlib import Path
 
 from prompted_explore.core.project import CONF
+from prompted_explore.core.run_environment import llama_cpu_features, package_versions
 from prompted_explore.core.run_files import PROPOSALS
 from prompted_explore.guidance.backends import LiteLLMBackend
 from prompted_explore.guidance.cache import ProposalCache
-from prompted_explore.guidance.prompt import PromptTemplate, vocabulary_text
+from prompted_explore.guidance.prompt import PromptTemplate
 from prompted_explore.guidance.proposer_conf import (
     HeuristicProposerConf,
     LLMProposerConf,
@@ -49,7 +50,8 @@ def build_proposer(cfg, output_dir: str | Path | None = None, seed: int = 0, val
 
 def register_embedded(conf: LLMProposerConf, seed: int) -> dict:
     """Register the in-process model with litellm; returns what names its answers in the cache: the
-    weights file, and the decoding (key constraint, pruned vocabulary) that shapes greedy answers."""
+    weights file, the llama.cpp build, and the decoding (key constraint, pruned vocabulary) that shapes greedy
+    answers."""
     from prompted_explore.guidance import embedded
     from prompted_explore.guidance.embedded.pruned_vocab import FORMAT_VERSION
 
@@ -57,17 +59,21 @@ def register_embedded(conf: LLMProposerConf, seed: int) -> dict:
         raise ValueError(f"proposer.model={conf.model!r} runs in-process: its config needs the embedded: block "
                          "(n_threads, n_ctx, prompt_lookup, pruned_vocab, key_constraint; conf/proposer/embedded.yaml)")
     weights, emb, greedy = embedded.model_path(), conf.embedded, conf.temperature == 0.0
-    scope = {"weights": f"{weights.name}:{weights.stat().st_size}"}
+    # the kernels that compute its logits: another llama.cpp version or ISA build rounds differently, so its
+    # answers get their own entries (a cache filled on one build never answers for another)
+    kernels = f"llama-cpp-python {package_versions()['llama-cpp-python']}: {llama_cpu_features()}"
+    scope = {"weights": f"{weights.name}:{weights.stat().st_size}", "kernels": kernels}
     keys = emb.key_constraint and emb.prompt_lookup and greedy
     if keys:
         scope["decoding"] = "keys"  # constrained answers get their own cache entries
     if emb.prompt_lookup and emb.pruned_vocab and greedy:
         # greedy answers come from the pruned-vocabulary model: its own cache entries, named by the
-        # text its vocabulary is built from
-        digest = hashlib.sha256(vocabulary_text() + f"v{FORMAT_VERSION}".encode()).hexdigest()[:12]
+        # text its vocabulary is built from (the prompt template's own)
+        text = PromptTemplate.load(conf.prompt).vocabulary_text()
+        digest = hashlib.sha256(text + f"v{FORMAT_VERSION}".encode()).hexdigest()[:12]
         scope["vocab"] = f"pruned:{digest}"
     embedded.register(n_threads=emb.n_threads, n_ctx=emb.n_ctx, prompt_lookup=emb.prompt_lookup, seed=seed,
-                      pruned_vocab=emb.pruned_vocab, key_constraint=keys)
+                      pruned_vocab=emb.pruned_vocab, key_constraint=keys, prompt=conf.prompt)
     return scope
 
 

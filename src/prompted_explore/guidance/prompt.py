@@ -72,21 +72,15 @@ def render_full(ab: dict) -> str:
 
 RENDERERS: dict[str, Callable[[dict], str]] = {"compact": render_compact, "full": render_full}
 
-# The words the renderers write besides numbers and the templates' own text, in context; the embedded
-# model's pruned vocabulary (guidance.embedded.pruned_vocab) keeps their tokens. A scene with a token outside
-# it still works (the full model answers that call), only slower. tests/test_pruned_vocab.py checks
-# that real scenes stay inside.
+# The words the renderers write besides numbers and the template's own text, in context; the embedded
+# model's pruned vocabulary (guidance.embedded.pruned_vocab) keeps their tokens (PromptTemplate.vocabulary_text).
+# A scene with a token outside it still works (the full model answers that call), only slower.
+# tests/test_pruned_vocab.py checks that real scenes stay inside.
 RENDERER_PHRASES = (
     "target: gone\n",
     "blocked sides 4/4, last none\nlast grasp held\nlast grasp failed\nlast push moved\nlast push missed\n",
     "grasp free: {}\ngrasp blocked: {}\ngrasp blocked: none\npush: none\n",
 )
-
-
-def vocabulary_text() -> bytes:
-    """Every text our prompts are made of: all templates under conf/prompt/ and the renderers' words."""
-    parts = [f.read_bytes() for f in sorted(PROMPT_DIR.glob("*.yaml"))]
-    return b"\n".join(parts + [p.encode() for p in RENDERER_PHRASES])
 
 
 @dataclass(frozen=True)
@@ -128,6 +122,13 @@ class PromptTemplate:
             # the answer follows the user text after one space, exactly as a model continues it
             text += "\n" + self.user.replace("{scene}", scene.rstrip("\n") + "\n") + " " + answer + "\n"
         return text
+
+    def vocabulary_text(self) -> bytes:
+        """Every text this template's prompts are made of: its static part as the model sees it (schema
+        filled in, examples), its user text and the renderers' words. The embedded model's pruned vocabulary
+        is built from it, so it belongs to this template alone: adding or editing another template under
+        conf/prompt/ leaves this one's vocabulary, hence its answers, unchanged."""
+        return "\n".join([self.static_text(), self.user, *RENDERER_PHRASES]).encode()
 
     def messages(self, abstraction: dict) -> list[dict]:
         scene = RENDERERS[self.renderer](abstraction)

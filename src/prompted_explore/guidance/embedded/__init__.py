@@ -40,10 +40,10 @@ _lock = threading.Lock()
 
 
 def make_handler(*, n_threads: int | str, n_ctx: int, prompt_lookup: bool, seed: int, pruned_vocab: bool,
-                 key_constraint: bool) -> EmbeddedLlama:
+                 key_constraint: bool, prompt: str) -> EmbeddedLlama:
     """A new provider instance (its model loads on first use). Every option is stated: their values live in
     conf/proposer/embedded.yaml alone."""
-    return EmbeddedLlama(EmbeddedOptions(n_threads, n_ctx, prompt_lookup, seed, pruned_vocab, key_constraint))
+    return EmbeddedLlama(EmbeddedOptions(n_threads, n_ctx, prompt_lookup, seed, pruned_vocab, key_constraint, prompt))
 
 
 def _close_all() -> None:
@@ -55,10 +55,10 @@ atexit.register(_close_all)
 
 
 def register(*, n_threads: int | str, n_ctx: int, prompt_lookup: bool, seed: int, pruned_vocab: bool,
-             key_constraint: bool) -> EmbeddedLlama:
+             key_constraint: bool, prompt: str) -> EmbeddedLlama:
     """Register the provider with litellm (idempotent per configuration); local models cost 0."""
     litellm = import_litellm()
-    key = EmbeddedOptions(n_threads, n_ctx, prompt_lookup, seed, pruned_vocab, key_constraint)
+    key = EmbeddedOptions(n_threads, n_ctx, prompt_lookup, seed, pruned_vocab, key_constraint, prompt)
     with _lock:
         if key not in _registered:
             _registered[key] = EmbeddedLlama(key)

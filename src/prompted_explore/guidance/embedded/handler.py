@@ -13,7 +13,7 @@ from prompted_explore.guidance.embedded import pruned_vocab
 from prompted_explore.guidance.embedded.lookup_decoding import KeyConstraint, LookupGenerator
 from prompted_explore.guidance.embedded.model import load_llama, model_path
 from prompted_explore.guidance.embedded.pruned_vocab import OutsideVocabulary
-from prompted_explore.guidance.prompt import flatten, vocabulary_text
+from prompted_explore.guidance.prompt import PromptTemplate, flatten
 
 CustomLLM = import_litellm().CustomLLM  # litellm imported with the project's settings (no telemetry, local cost map)
 log = logging.getLogger(__name__)
@@ -31,6 +31,7 @@ class EmbeddedOptions:
     seed: int
     pruned_vocab: bool
     key_constraint: bool
+    prompt: str  # the template (name or path) whose words the pruned vocabulary keeps: the proposer's prompt
 
 
 class EmbeddedLlama(CustomLLM):
@@ -68,7 +69,7 @@ class EmbeddedLlama(CustomLLM):
 
     def _pruned_generator(self) -> LookupGenerator:
         if self._pruned is None:
-            path, vocab = pruned_vocab.prepare(model_path(), vocabulary_text())
+            path, vocab = pruned_vocab.prepare(model_path(), PromptTemplate.load(self.options.prompt).vocabulary_text())
             llm = self._load(path)
             self._pruned = (llm, LookupGenerator(llm, vocab=vocab, constraint=self._constraint()), vocab)
         return self._pruned[1]

@@ -12,8 +12,9 @@ admits only these tokens).
 Prompts are tokenised by the full vocabulary and mapped to kept ids, so the model sees exactly the
 tokens it would have seen; a prompt with a token outside the kept set raises
 :class:`OutsideVocabulary` and the caller uses the full model for that call. The kept set is
-derived deterministically from the prompt templates in ``conf/prompt/`` plus every token made only of
-digits, punctuation and whitespace, and the pruned file is cached under a name that hashes it.
+derived deterministically from the proposer's prompt template (``PromptTemplate.vocabulary_text``: that
+template alone, so another template cannot change its answers) plus every token made only of digits,
+punctuation and whitespace, and the pruned file is cached under a name that hashes it.
 """
 
 from __future__ import annotations
