@@ -87,8 +87,8 @@ def test_cli_writes_the_table(tmp_path):
     assert list(df["metric"]) == list(stats.METRICS)
     assert df.loc[0, "diff_a_minus_b"] == pytest.approx(0.1)
     md = (tmp_path / "comparisons.md").read_text()
-    assert "| a | b | final success | 3 | 81.0 | 71.0 | 10.0 ± 0.0 | 0.000 | – |" in md  # a constant gap: p = 0
-    assert df["p_holm"].isna().all()  # no family declared: nothing was a pre-registered test
+    assert "| a | b | final success | 3 | 81.0 | 71.0 | 10.0 ± 0.0 | 0.000 | – | – |" in md  # a constant gap: p = 0
+    assert df["p_holm"].isna().all() and df["verdict"].isna().all()  # no family declared: nothing was a test
 
 
 def test_the_declared_family_is_holm_adjusted_on_its_primary_metrics_only(tmp_path):
@@ -97,13 +97,18 @@ def test_the_declared_family_is_holm_adjusted_on_its_primary_metrics_only(tmp_pa
             for m, v in (("a", 0.8), ("b", 0.7), ("c", 0.75)) for s in range(5)]
     _runs(rows).to_csv(tmp_path / "runs.csv", index=False)
     assert stats.main(["--runs-csv", str(tmp_path / "runs.csv"), "--pairs", "a:b", "a:c", "c:b", "--family", "a:b", "a:c",
-                       "--reps", "200", "--out", str(tmp_path)]) == 0
+                       "--claimed", "a:b", "--reps", "200", "--out", str(tmp_path)]) == 0
     df = pd.read_csv(tmp_path / "comparisons.csv")
     tested = df["a"].eq("a") & df["metric"].isin(stats.PRIMARY_METRICS)
     assert tested.sum() == 4
     assert df.loc[tested, "p_holm"].tolist() == pytest.approx(stats.holm(df.loc[tested, "p_paired_t"].tolist()))
     assert (df.loc[tested, "p_holm"] >= df.loc[tested, "p_paired_t"]).all()
     assert df.loc[~tested, "p_holm"].isna().all()  # AUC and the untested pair c:b stay unadjusted, marked so
+    assert set(df.loc[tested & df["b"].eq("b"), "verdict"]) <= {"confirmed", "not confirmed"}  # claimed: one-sided
+    assert set(df.loc[tested & df["b"].eq("c"), "verdict"]) <= {"A better", "B better", "no difference resolved"}
+    with pytest.raises(ValueError, match=r"claimed pairs \['c:b'\] are not in --family"):
+        stats.main(["--runs-csv", str(tmp_path / "runs.csv"), "--pairs", "a:b", "c:b", "--family", "a:b",
+                    "--claimed", "c:b", "--out", str(tmp_path)])
     with pytest.raises(ValueError, match=r"family pairs \['b:a'\] are not among --pairs"):
         stats.main(["--runs-csv", str(tmp_path / "runs.csv"), "--pairs", "a:b", "--family", "b:a", "--out", str(tmp_path)])
 
@@ -111,3 +116,12 @@ def test_the_declared_family_is_holm_adjusted_on_its_primary_metrics_only(tmp_pa
 def test_holm_adjusts_a_family_of_p_values():
     assert stats.holm([0.01, 0.04, 0.03]) == pytest.approx([0.03, 0.06, 0.06])
     assert stats.holm([0.5, 0.9]) == pytest.approx([1.0, 1.0])  # 2 x 0.5, capped at 1; monotone
+
+
+@pytest.mark.parametrize(("p", "a_better", "claimed", "verdict"), [
+    (0.01, True, True, "confirmed"), (0.01, False, True, "not confirmed"), (0.2, True, True, "not confirmed"),
+    (0.01, True, False, "A better"), (0.01, False, False, "B better"), (0.06, True, False, "no difference resolved"),
+    (float("nan"), True, True, ""),
+])
+def test_the_pre_registered_decision_rule(p, a_better, claimed, verdict):
+    assert stats.decide(p, a_better, claimed) == verdict

@@ -17,6 +17,9 @@ and the probability of improvement are taken on the negated steps (P(A better) i
 A pre-registered family of tests (``--family``: pairs whose final success and sustained steps to 0.7 are the
 primary tests, as P1–P4 of experiments/protocols/confirm.md) gets Holm–Bonferroni adjusted p-values in
 ``p_holm``; every other row is reported unadjusted (``p_holm`` empty): it was not a test the protocol made.
+Each tested row gets the protocol's verdict (``verdict``, ``decide``): a pair in ``--claimed`` (the paper claims A
+is better) is *confirmed* only at adjusted p < α with A better, else *not confirmed*; any other tested pair is
+two-sided: *A better*, *B better* or *no difference resolved*.
 """
 
 from __future__ import annotations
@@ -158,10 +161,29 @@ def holm(p_values: list[float]) -> list[float]:
 PRIMARY_METRICS = ("final success", "sustained steps to 0.7")  # the protocol's tested metrics; AUC is secondary
 
 
+ALPHA = 0.05  # the protocol's family-wise level (experiments/protocols/confirm.md)
+
+
+def decide(p_holm: float, a_better: bool, claimed: bool, alpha: float = ALPHA) -> str:
+    """The pre-registered decision for one tested comparison (confirm.md, *Decision rule*); "" if untested.
+    Not confirmed is no evidence of no effect: it says the five seeds did not resolve one."""
+    if math.isnan(p_holm):
+        return ""
+    if claimed:
+        return "confirmed" if p_holm < alpha and a_better else "not confirmed"
+    if p_holm >= alpha:
+        return "no difference resolved"
+    return "A better" if a_better else "B better"
+
+
 def comparisons(runs: pd.DataFrame, pairs: list[tuple[str, str]], censor_at: float,
-                reps: int = BOOTSTRAP_REPS, family: list[tuple[str, str]] = ()) -> pd.DataFrame:
+                reps: int = BOOTSTRAP_REPS, family: list[tuple[str, str]] = (),
+                claimed: list[tuple[str, str]] = ()) -> pd.DataFrame:
     """Every pair on every metric, one row each (the CSV the report is built from); ``family``'s pairs on
-    ``PRIMARY_METRICS`` are one family of tests, Holm-adjusted together (``p_holm``, NaN outside it)."""
+    ``PRIMARY_METRICS`` are one family of tests, Holm-adjusted together (``p_holm``, NaN outside it), each with
+    its ``verdict`` (``claimed``: the family's pairs where A is claimed better, tested one-directionally)."""
+    if any(c not in family for c in claimed):
+        raise ValueError(f"claimed pairs {[f'{a}:{b}' for a, b in claimed if (a, b) not in family]} are not in --family")
     missing = [f"{a}:{b}" for a, b in family if (a, b) not in pairs]
     if missing:
         raise ValueError(f"family pairs {missing} are not among --pairs; a tested pair must be compared")
@@ -182,6 +204,10 @@ def comparisons(runs: pd.DataFrame, pairs: list[tuple[str, str]], censor_at: flo
     df["p_holm"] = np.nan
     if primary.any():
         df.loc[primary, "p_holm"] = holm(df.loc[primary, "p_paired_t"].tolist())
+    higher = df["metric"].map(lambda m: METRICS[m][1])
+    a_better = np.where(higher, df["diff_a_minus_b"] > 0, df["diff_a_minus_b"] < 0)
+    df["verdict"] = [decide(p, bool(better), (a, b) in claimed)
+                     for p, better, a, b in zip(df["p_holm"], a_better, df["a"], df["b"])]
     return df
 
 
@@ -193,14 +219,15 @@ def _fmt(v: float, metric: str) -> str:
 
 def to_markdown(df: pd.DataFrame) -> str:
     """The comparison table: success in %, steps in env steps, AUC in success-rate units."""
-    lines = ["| A | B | metric | n | A | B | A − B (95 % t-CI) | paired t p | Holm p (tested family) | seeds A better | "
-             "IQM A [95 % CI] | IQM B [95 % CI] | P(A better) [95 % CI] |", "|---" * 13 + "|"]
+    lines = ["| A | B | metric | n | A | B | A − B (95 % t-CI) | paired t p | Holm p (tested family) | verdict | "
+             "seeds A better | IQM A [95 % CI] | IQM B [95 % CI] | P(A better) [95 % CI] |", "|---" * 14 + "|"]
     for r in df.itertuples():
         m = r.metric
         holm_p = "–" if math.isnan(getattr(r, "p_holm", math.nan)) else f"{r.p_holm:.3f}"
         lines.append(
             f"| {r.a} | {r.b} | {m} | {r.n} | {_fmt(r.mean_a, m)} | {_fmt(r.mean_b, m)} | "
             f"{_fmt(r.diff_a_minus_b, m)} ± {_fmt(r.diff_ci95, m)} | {r.p_paired_t:.3f} | {holm_p} | "
+            f"{getattr(r, 'verdict', '') or '–'} | "
             f"{r.a_better_seeds}/{r.n} | "
             f"{_fmt(r.iqm_a, m)} [{_fmt(r.iqm_a_lo, m)}, {_fmt(r.iqm_a_hi, m)}] | "
             f"{_fmt(r.iqm_b, m)} [{_fmt(r.iqm_b_lo, m)}, {_fmt(r.iqm_b_hi, m)}] | "
@@ -214,6 +241,8 @@ def main(argv=None) -> int:
     ap.add_argument("--pairs", nargs="+", required=True, help="A:B, e.g. llm_sac_shaping:heuristic_sac_shaping")
     ap.add_argument("--family", nargs="*", default=[], help="A:B pairs whose final success and sustained steps "
                     "are the pre-registered tests (Holm-adjusted together)")
+    ap.add_argument("--claimed", nargs="*", default=[], help="family pairs where A is claimed better (tested in that "
+                    "direction: confirmed / not confirmed); the others are two-sided")
     ap.add_argument("--censor-at", type=float, default=30_000, help="steps given to a run that never sustains 0.7")
     ap.add_argument("--reps", type=int, default=BOOTSTRAP_REPS, help="bootstrap replications")
     ap.add_argument("--out", type=Path, required=True)
@@ -221,7 +250,8 @@ def main(argv=None) -> int:
     runs = pd.concat([pd.read_csv(p) for p in args.runs_csv], ignore_index=True)
     pairs = [tuple(p.split(":", 1)) for p in args.pairs]
     family = [tuple(p.split(":", 1)) for p in args.family]
-    df = comparisons(runs, pairs, args.censor_at, args.reps, family)
+    claimed = [tuple(p.split(":", 1)) for p in args.claimed]
+    df = comparisons(runs, pairs, args.censor_at, args.reps, family, claimed)
     args.out.mkdir(parents=True, exist_ok=True)
     df.to_csv(args.out / "comparisons.csv", index=False)
     (args.out / "comparisons.md").write_text(to_markdown(df) + "\n")
