@@ -19,8 +19,9 @@ from hydra import compose, initialize_config_dir
 from hydra.core.global_hydra import GlobalHydra
 
 sys.path.insert(0, "/work/confirm/experiments")
-from gate_calibration import ROOT  # noqa: E402  (the frozen worktree's)
 from prompted_explore.config_schema import register  # noqa: E402  (at 6c88b9e it lived there)
+
+from gate_calibration import ROOT  # noqa: E402  (the frozen worktree's)
 from prompted_explore.envs.scene import load_scene_dir  # noqa: E402
 from prompted_explore.evaluation.evaluator import evaluate_policy, metrics_from_summary  # noqa: E402
 from prompted_explore.evaluation.policies import make_policy  # noqa: E402
