@@ -203,7 +203,7 @@ def test_a_templates_pruned_vocabulary_is_its_own(tmp_path, monkeypatch):
     assert compact != PromptTemplate.load("full_v1").vocabulary_text()
     text = compact.decode()
     assert "{schema}" not in text and '{"u":0,' in text and PromptTemplate.load("compact_v1").static_text() in text
-    assert all(p in text for p in RENDERER_PHRASES)
+    assert all(p in text for p in RENDERER_PHRASES["compact"])
     extra = tmp_path / "prompt"
     extra.mkdir()
     for f in prompt_module.PROMPT_DIR.glob("*.yaml"):

@@ -39,6 +39,15 @@ def _acceptable(prims: list, ab: dict, digits: int = 2) -> list:
     return [p for p in rounded if _CHECK.check(p, ab).valid]
 
 
+def _last_action(ab: dict) -> str:
+    last = ab["last_actions"][0] if ab["last_actions"] else None
+    if last is None:
+        return "none"
+    if last["primitive"] == "grasp":
+        return "grasp held" if last["outcome"]["held"] else "grasp failed"
+    return "push moved" if last["outcome"]["blocks_moved"] else "push missed"
+
+
 def render_compact(ab: dict) -> str:
     """Few tokens, grounded options: the target, which sides are blocked, one grasp and one push
     written out as contract JSON. A small model decides the mode and copies the numbers. Only
@@ -50,17 +59,44 @@ def render_compact(ab: dict) -> str:
     grasps = _acceptable(grasp_candidates(ab), ab)
     grasp = grasps[0] if grasps else next(iter(_acceptable([fallback_grasp(ab)], ab)), None)
     pushes = _acceptable(push_candidates(ab), ab)
-    last = ab["last_actions"][0] if ab["last_actions"] else None
-    if last is None:
-        last_txt = "none"
-    elif last["primitive"] == "grasp":
-        last_txt = "grasp held" if last["outcome"]["held"] else "grasp failed"
-    else:
-        last_txt = "push moved" if last["outcome"]["blocks_moved"] else "push missed"
     lines = [
-        f"blocked sides {len(blocked)}/4, last {last_txt}",
+        f"blocked sides {len(blocked)}/4, last {_last_action(ab)}",
         f"grasp {'free' if grasps else 'blocked'}: {format_answer(grasp, 2) if grasp else 'none'}",
         f"push: {format_answer(pushes[0], 2) if pushes else 'none'}",
+    ]
+    return "\n".join(lines) + "\n"
+
+
+GEOMETRY_NEIGHBOURS = 3  # the nearest blocks a geometry prompt lists
+
+
+def _d2(v: float) -> str:
+    """Two decimals, never "-0.00"."""
+    text = f"{v:.2f}"
+    return "0.00" if text == "-0.00" else text
+
+
+def render_geometry(ab: dict) -> str:
+    """The scene abstraction in compact text and **no ready answers** (issue 25.3's third arm): the target's pose
+    and size, each side's state (blocked, gap, outward normal), the closing yaws xi(s) reports free, the nearest
+    blocks and the last action — what the heuristic reads, but none of the grasp or push it computes from it, and no
+    rule: the model must turn the geometry into a primitive itself. Metres and radians, 2 decimals."""
+    t = ab["target"]
+    if t is None:
+        return "target: gone\n"
+    x, y = t["position"]
+    sides = "; ".join(f"{s['side']} {'blocked' if s['blocked'] else 'free'} gap {_d2(s['gap'])} normal {_d2(s['normal_yaw'])}"
+                      for s in t["sides"])
+    yaws = ", ".join(_d2(v) for v in t["free_grasp_yaws"]) or "none"
+    near = sorted((b for b in ab["blocks"] if not b["target"]), key=lambda b: b["distance_to_target"])
+    blocks = "; ".join(f"{_d2(b['position'][0])} {_d2(b['position'][1])}" for b in near[:GEOMETRY_NEIGHBOURS]) or "none"
+    size = " ".join(_d2(v) for v in t["size"])
+    lines = [
+        f"target x {_d2(x)} y {_d2(y)} yaw {_d2(t['yaw'])} size {size}",
+        f"sides: {sides}",
+        f"free grasp yaws: {yaws}",
+        f"nearest blocks: {blocks}",
+        f"last {_last_action(ab)}",
     ]
     return "\n".join(lines) + "\n"
 
@@ -70,17 +106,27 @@ def render_full(ab: dict) -> str:
     return json.dumps(ab, separators=(",", ":")) + "\n"
 
 
-RENDERERS: dict[str, Callable[[dict], str]] = {"compact": render_compact, "full": render_full}
+RENDERERS: dict[str, Callable[[dict], str]] = {"compact": render_compact, "full": render_full,
+                                               "geometry": render_geometry}
 
 # The words the renderers write besides numbers and the template's own text, in context; the embedded
 # model's pruned vocabulary (guidance.embedded.pruned_vocab) keeps their tokens (PromptTemplate.vocabulary_text).
 # A scene with a token outside it still works (the full model answers that call), only slower.
 # tests/test_pruned_vocab.py checks that real scenes stay inside.
-RENDERER_PHRASES = (
-    "target: gone\n",
-    "blocked sides 4/4, last none\nlast grasp held\nlast grasp failed\nlast push moved\nlast push missed\n",
-    "grasp free: {}\ngrasp blocked: {}\ngrasp blocked: none\npush: none\n",
-)
+RENDERER_PHRASES = {
+    "compact": (
+        "target: gone\n",
+        "blocked sides 4/4, last none\nlast grasp held\nlast grasp failed\nlast push moved\nlast push missed\n",
+        "grasp free: {}\ngrasp blocked: {}\ngrasp blocked: none\npush: none\n",
+    ),
+    "geometry": (
+        "target: gone\n",
+        "last none\nlast grasp held\nlast grasp failed\nlast push moved\nlast push missed\n",
+        "sides: +x blocked gap 0.01 normal -0.59; +y free gap 0.2 normal 0.98; -x blocked; -y free\n",
+        "free grasp yaws: none\nnearest blocks: none\n",
+    ),
+    "full": (),  # JSON of xi(s): its keys are outside the pruned vocabulary anyway (the full model answers)
+}
 
 
 @dataclass(frozen=True)
@@ -128,7 +174,7 @@ class PromptTemplate:
         filled in, examples), its user text and the renderers' words. The embedded model's pruned vocabulary
         is built from it, so it belongs to this template alone: adding or editing another template under
         conf/prompt/ leaves this one's vocabulary, hence its answers, unchanged."""
-        return "\n".join([self.static_text(), self.user, *RENDERER_PHRASES]).encode()
+        return "\n".join([self.static_text(), self.user, *RENDERER_PHRASES[self.renderer]]).encode()
 
     def messages(self, abstraction: dict) -> list[dict]:
         scene = RENDERERS[self.renderer](abstraction)
