@@ -235,12 +235,12 @@ def test_reproduce_plans_every_part():
     from prompted_explore.experiments.reproduce import PROFILES, planned_jobs
 
     jobs = planned_jobs(PROFILES["paper"], ["table", "ablation", "window"])
-    assert len(jobs["table"]) == 15 and len(jobs["ablation"]) == 30
+    assert len(jobs["table"]) == 15 and len(jobs["ablation"]) == 35  # 7 methods: geometry_sac_shaping too
     for guide in ("llm_sac_shaping", "heuristic_sac_shaping"):  # both guides over the sweep file's windows
         assert {o for m, s, o in jobs["window"] if m == guide and s == 4} == {
             (), *((f"guidance.t_guide={t}",) for t in (1000, 2500, 10000, 20000))}
     distinct = {j for js in jobs.values() for j in js}
-    assert len(distinct) == 15 + 4 * 5 + 2 * 4 * 5  # shared runs are planned once
+    assert len(distinct) == 15 + 5 * 5 + 2 * 4 * 5  # shared runs are planned once
 
 
 def test_the_grids_are_the_sweep_files():

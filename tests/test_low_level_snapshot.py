@@ -5,7 +5,7 @@ two runs share it, and a forked gate run equal to an unforked one, metric for me
 import pytest
 from omegaconf import open_dict
 
-from prompted_explore.agents.low_level_snapshot import sac_phase_key
+from prompted_explore.agents.low_level_snapshot import _this_llama_build, sac_phase_key
 from prompted_explore.agents.run_state import RunState
 from prompted_explore.core.run_identity import VOLATILE
 from prompted_explore.run.config_compose import compose_train, with_paths
@@ -23,10 +23,10 @@ def _cfg(overrides, tmp_path=None, run="run", snapshots=True):
     return cfg
 
 
-def _key(overrides, step=21000):
+def _key(overrides, step=21000, llama_build="0.3.38 | AVX2 = 1"):
     with open_dict(cfg := _cfg(overrides)):
         cfg.paths.root = "/x"
-    return sac_phase_key(cfg, step, "c0ffee", VOLATILE)
+    return sac_phase_key(cfg, step, "c0ffee", VOLATILE, llama_build)
 
 
 def test_the_gate_shares_its_sac_phase_with_llm_sac_shaping_of_the_same_seed_only():
@@ -37,6 +37,19 @@ def test_the_gate_shares_its_sac_phase_with_llm_sac_shaping_of_the_same_seed_onl
     assert gate != _key(["experiment=llm_sac_shaping", "seed=3", "algo.learning_rate=1e-4"])
     assert gate != _key(["experiment=llm_sac_ppo_gate", "seed=3"], step=15000)  # another phase length
     assert gate == _key(["experiment=llm_sac_ppo_gate", "seed=3", "gate.k_grasp=0.5"])  # the gate's own terms
+    # another llama.cpp build at the same commit (AVX-512 kernels round differently): another SAC phase
+    assert gate != _key(["experiment=llm_sac_shaping", "seed=3"], llama_build="0.3.38 | AVX512 = 1")
+
+
+def test_the_key_names_this_installs_llama_build_by_default():
+    from prompted_explore.core.run_environment import llama_cpu_features
+
+    with open_dict(cfg := _cfg(["experiment=llm_sac_ppo_gate", "seed=3"])):
+        cfg.paths.root = "/x"
+    default = sac_phase_key(cfg, 21000, "c0ffee", VOLATILE)
+    assert default == sac_phase_key(cfg, 21000, "c0ffee", VOLATILE, _this_llama_build())
+    assert llama_cpu_features() in _this_llama_build()
+    assert default != sac_phase_key(cfg, 21000, "c0ffee", VOLATILE, _this_llama_build() + " (another)")
 
 
 def _histories(client, run_id):

@@ -37,3 +37,17 @@ def test_a_gone_target_and_the_templates_vocabulary(scenes):
     assert all(p in vocab for p in RENDERER_PHRASES["geometry"]) and "grasp free" not in vocab
     user = tpl.messages(scenes[0])[1]["content"]
     assert user.startswith("target x ") and user.endswith("answer:")
+
+
+def test_the_geometry_experiment_is_llm_sac_shaping_with_the_geometry_prompt_only():
+    from omegaconf import OmegaConf
+
+    from prompted_explore.analysis.ablation import ABLATION
+    from prompted_explore.run.config_compose import compose_train
+
+    geo, llm = (OmegaConf.to_container(compose_train([f"experiment={m}", "seed=3"]), resolve=False)
+                for m in ("geometry_sac_shaping", "llm_sac_shaping"))
+    assert geo["proposer"]["prompt"] == "geometry_v1" and llm["proposer"]["prompt"] != "geometry_v1"
+    assert {k for k in geo if geo[k] != llm[k]} == {"proposer"}  # the method name comes from the experiment choice
+    assert {k for k in geo["proposer"] if geo["proposer"][k] != llm["proposer"][k]} == {"prompt"}
+    assert "geometry_sac_shaping" in ABLATION  # make reproduce-table's ablation part runs it

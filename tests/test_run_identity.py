@@ -37,6 +37,8 @@ def test_every_calibration_variant_passes_the_method_check(variant):
 
 @pytest.mark.parametrize("overrides, method", [
     (["experiment=llm_sac_shaping", "proposer=heuristic"], "heuristic_sac_shaping"),
+    (["experiment=llm_sac_shaping", "proposer=embedded_geometry"], "geometry_sac_shaping"),  # no ready answers
+    (["experiment=llm_sac_ppo_gate", "proposer=embedded_geometry"], "geometry_sac_ppo_gate"),
     (["experiment=llm_sac_shaping", "guidance.t_guide=0"], "sac_shaping"),
     (["experiment=llm_sac_shaping", "shaping=none"], "llm_sac_sparse"),
     (["experiment=llm_sac_ppo_gate", "proposer=heuristic"], "heuristic_sac_ppo_gate"),

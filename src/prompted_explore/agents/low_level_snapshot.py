@@ -25,21 +25,30 @@ from stable_baselines3.common.callbacks import BaseCallback
 
 from prompted_explore.agents.run_state import RunState, atomic_dir
 from prompted_explore.core.run_files import LOW_LEVEL, PROPOSALS
+from prompted_explore.core.run_environment import llama_cpu_features, package_versions
 from prompted_explore.core.run_identity import hash_identity
 
 STATE = "snapshot.json"
 MODEL = LOW_LEVEL  # a snapshot holds the low level and the proposal records up to its boundary
 
 
-def sac_phase_key(cfg: DictConfig, step: int, commit: str, volatile: tuple[str, ...]) -> str:
+def _this_llama_build() -> str:
+    return f"{package_versions()['llama-cpp-python']} | {llama_cpu_features()}"
+
+
+def sac_phase_key(cfg: DictConfig, step: int, commit: str, volatile: tuple[str, ...],
+                  llama_build: str | None = None) -> str:
     """What determines a SAC phase of ``step`` env steps: the run's config without the volatile keys,
-    the method's name, the gate and the gate's PPO hyperparameters, plus the step and the code."""
+    the method's name, the gate and the gate's PPO hyperparameters, plus the step and the code — the commit
+    and the llama.cpp build (``llama_build``, this install's by default): two installs at one commit whose
+    kernels round differently give the embedded model other answers, hence another SAC phase."""
     kept = OmegaConf.create({k: cfg[k] for k in cfg if k not in (*volatile, "method", "gate")})
     kept = OmegaConf.merge(kept, {})  # a detached copy: interpolations resolve within it
     data = OmegaConf.to_container(kept, resolve=True)
     data["algo"] = {k: v for k, v in data["algo"].items() if k not in ("name", "ppo")}
     data["sac_phase_steps"] = int(step)
     data["commit"] = commit
+    data["llama_build"] = llama_build if llama_build is not None else _this_llama_build()
     return hash_identity(data)  # config_hash's recipe
 
 

@@ -16,6 +16,7 @@ from prompted_explore.analysis.table import _pm, mean_ci, write_formats
 # method -> (proposer, shaping) as the rows read
 ABLATION = {
     "llm_sac_shaping": ("LLM", "push-first"),
+    "geometry_sac_shaping": ("LLM, no ready answers (geometry prompt)", "push-first"),
     "heuristic_sac_shaping": ("geometric heuristic", "push-first"),
     "random_sac_shaping": ("random valid primitive", "push-first"),
     "sac_shaping": ("none", "push-first"),
@@ -34,7 +35,7 @@ def ablation_table(runs: pd.DataFrame, curves: pd.DataFrame, threshold: float = 
         a, ah, _ = mean_ci(g["metrics.final/avg_steps"].tolist() if len(g) and "metrics.final/avg_steps" in g else [])
         llm, _, _ = mean_ci(g["metrics.final/llm_actions"].tolist() if len(g) and "metrics.final/llm_actions" in g else [])
         model = ""
-        if proposer == "LLM" and len(g) and "params.proposer.model" in g:
+        if proposer.startswith("LLM") and len(g) and "params.proposer.model" in g:
             model = f" ({', '.join(sorted(set(g['params.proposer.model'].dropna())))})"
         steps = reach.reindex(g["run_id"])["steps"].dropna() if reach is not None and len(g) else pd.Series(dtype=float)
         tm, th, _ = mean_ci(steps.tolist())

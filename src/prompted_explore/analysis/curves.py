@@ -148,7 +148,8 @@ def plot_time_to_success(curves: pd.DataFrame, out: Path, threshold: float = 0.7
     return _save(fig, Path(out), stem)
 
 
-GUIDE_LABELS = {"llm_sac_shaping": "LLM", "heuristic_sac_shaping": "heuristic", "random_sac_shaping": "random"}
+GUIDE_LABELS = {"llm_sac_shaping": "LLM", "geometry_sac_shaping": "LLM, no ready answers",
+                "heuristic_sac_shaping": "heuristic", "random_sac_shaping": "random"}
 
 
 def window_summary(runs: pd.DataFrame, curves: pd.DataFrame, threshold: float = 0.7,

@@ -32,6 +32,10 @@ from prompted_explore.core.run_files import CHECKPOINT, CHECKPOINT_OLD, IDENTITY
 VOLATILE = ("paths", "logger", "resume", "hydra", "run_name")
 IDENTITY_FILE = IDENTITY
 PROPOSER_PREFIX = {"llm": "llm_", "heuristic": "heuristic_", "random": "random_"}
+# An LLM given a prompt without ready answers (the geometry prompt: no candidate grasp or push, no rule; issue 25.3's
+# attribution arm) is another method than the LLM handed the heuristic's candidates: its runs never average into
+# the llm_ rows.
+PROMPT_PREFIX = {"geometry_v1": "geometry_"}
 # The embedded model's thread count is no part of a run's identity: one thread and two give bit-equal logits
 # (tests/test_lookup_decoding.py::test_the_thread_count_changes_no_logits), so a sweep job (1 of 2 cores) and a
 # lone run (2, or every core with n_threads: auto) are the same run. Every run before 2026-12-17 hashed with
@@ -135,13 +139,15 @@ def config_hash(cfg: DictConfig) -> str:
 
 
 def composed_method(cfg: DictConfig) -> str:
-    """The method name that the composed groups spell: [llm_|heuristic_|random_]sac_(shaping|sparse|ppo_gate).
+    """The method name that the composed groups spell: [llm_|geometry_|heuristic_|random_]sac_(shaping|sparse|ppo_gate).
 
     Guided means a window of more than zero steps; the gate names the method whatever the shaping of
     its SAC phase; push_first and push_first_v0 are both Eq. (1), i.e. ``shaping``; push_goal (the
     goal-conditioned extension) is ``goal_shaping``, so it never mixes into Table I's Eq. (1) rows."""
     guided = is_guided(cfg.guidance)
     prefix = PROPOSER_PREFIX.get(str(cfg.proposer.get("kind")), "llm_") if guided else ""
+    if prefix == "llm_":
+        prefix = PROMPT_PREFIX.get(str(cfg.proposer.get("prompt")), prefix)
     if cfg.gate.enabled:
         mode = "ppo_gate"
     else:

@@ -198,8 +198,9 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
 
         a = ablation_table(part("ablation"), curves)
         written["ablation"] = write_ablation(a, out)
-        guides = {m: f"{m} ({ABLATION[m][0]} guide)" for m in ("llm_sac_shaping", "heuristic_sac_shaping",
-                                                               "random_sac_shaping", "sac_shaping")}
+        guides = {m: f"{m} ({ABLATION[m][0]} guide)" for m in ("llm_sac_shaping", "geometry_sac_shaping",
+                                                               "heuristic_sac_shaping", "random_sac_shaping",
+                                                               "sac_shaping")}
         abl_curves = curves[curves["run_id"].isin(part("ablation")["run_id"])]
         written["time_to_success_guides"] = plot_time_to_success(
             abl_curves, out, methods=guides, title=f"Which guide? ({title})", stem="time_to_success_guides",
