@@ -24,8 +24,8 @@ from omegaconf import DictConfig, OmegaConf
 from stable_baselines3.common.callbacks import BaseCallback
 
 from prompted_explore.agents.run_state import RunState, atomic_dir
-from prompted_explore.core.run_files import LOW_LEVEL, PROPOSALS
 from prompted_explore.core.run_environment import llama_cpu_features, package_versions
+from prompted_explore.core.run_files import LOW_LEVEL, PROPOSALS
 from prompted_explore.core.run_identity import hash_identity
 
 STATE = "snapshot.json"
