@@ -1,8 +1,12 @@
 """Fingerprints of short runs, one per shape a run can take (guided SAC, SAC phase + gate, a gate over a
 given low level): every metric MLflow holds except wall-clock figures, the final result and the
 action counts. ``tests/test_run_fingerprint.py`` compares a fresh run with the committed
-``tests/fingerprints.json``, so a refactor of the run orchestration that changes what a seed produces
-fails loudly. After an *intended* change of behaviour regenerate it, and say so in the commit:
+``tests/fingerprints/<numeric domain>.json``, so a refactor of the run orchestration that changes what a seed
+produces fails loudly. The bits are the same within a numeric domain (``cpu_pin.numeric_domain``: the pin level,
+the CPU vendor, outside Intel MKL's ISA), not across: an AMD EPYC gives other fingerprints than an Intel Xeon
+under the same pin (MKL ignores ``MKL_CBWR`` on AMD; docs/reproducibility.md), so each domain has its own file,
+made on a CPU of that domain. After an *intended* change of behaviour regenerate this domain's file (and every
+other domain's on such a CPU), and say so in the commit:
 
     python tests/run_fingerprint.py --write
 """
@@ -16,7 +20,16 @@ from pathlib import Path
 
 from prompted_explore.run.config_compose import compose_train, with_paths
 
-FILE = Path(__file__).with_name("fingerprints.json")
+DIR = Path(__file__).with_name("fingerprints")
+
+
+def committed_file(domain: str | None = None) -> Path:
+    """The committed fingerprints of ``domain`` (this process's numeric domain by default)."""
+    from prompted_explore.core.cpu_pin import numeric_domain
+
+    return DIR / f"{domain or numeric_domain()}.json"
+
+
 TINY = ["budget=quick", "budget.total_steps=240", "budget.eval_every=60", "budget.eval_episodes=2",
         "budget.final_eval_episodes=3", "budget.checkpoint_every=120", "algo.learning_starts=40", "algo.batch_size=32",
         "logger.log_every=60", "logger.progress_bar=false", "logger.gif=false"]
@@ -75,7 +88,7 @@ if __name__ == "__main__":
     import tempfile
 
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--write", action="store_true", help=f"rewrite {FILE.name}")
+    ap.add_argument("--write", action="store_true", help="rewrite this CPU's numeric domain's fingerprints/<domain>.json")
     ap.add_argument("--shape", action="append", choices=sorted(SHAPES), help="only these shapes (repeatable)")
     ap.add_argument("--out", type=Path, help="write the fingerprints to this file (stdout also carries the runs' lines)")
     args = ap.parse_args()
@@ -88,7 +101,7 @@ if __name__ == "__main__":
     if args.out:
         args.out.write_text(json.dumps({"fingerprints": prints, "runtime": runtime}, indent=1, sort_keys=True) + "\n")
     elif args.write:
-        FILE.write_text(text)
-        print(f"wrote {FILE}")
+        committed_file().write_text(text)
+        print(f"wrote {committed_file()}")
     else:
         print(text)

@@ -111,8 +111,30 @@ def test_the_same_run_under_every_kernel_family_the_caller_sets(tmp_path, level)
     for cap, got in results.items():
         assert got == first, f"ATEN_CPU_CAPABILITY={cap} gave other metrics than {caps[0]} under the {level} pin"
     if level == cpu_pin.DEFAULT_LEVEL:
-        want = json.loads((TESTS / "fingerprints.json").read_text())["guided_sac"]
-        assert first == want, "the pinned run differs from the committed fingerprint"
+        from test_run_fingerprint import committed_fingerprints
+
+        want = committed_fingerprints()["guided_sac"]
+        assert first == want, f"the pinned run differs from the committed fingerprint of {cpu_pin.numeric_domain()}"
+
+
+def test_the_numeric_domain_names_the_level_the_vendor_and_outside_intel_the_isa(monkeypatch):
+    monkeypatch.setattr(cpu_pin, "level", lambda: "avx2")
+    for vendor, avx512, want in [("GenuineIntel", True, "avx2-intel"), ("GenuineIntel", False, "avx2-intel"),
+                                 ("AuthenticAMD", False, "avx2-amd-avx2"), ("AuthenticAMD", True, "avx2-amd-avx512"),
+                                 ("", False, "avx2-unknown-avx2")]:
+        monkeypatch.setattr(cpu_pin, "cpu_vendor", lambda v=vendor: v)
+        monkeypatch.setattr(cpu_pin, "_has_avx512f", lambda a=avx512: a)
+        assert cpu_pin.numeric_domain() == want, (vendor, avx512)
+    monkeypatch.setattr(cpu_pin, "level", lambda: "off")
+    assert cpu_pin.numeric_domain() == f"off-{cpu_pin.cpu_model()}"  # unpinned: one CPU model's own choices
+
+
+def test_this_cpus_vendor_and_domain_are_read_and_recorded():
+    if not Path("/proc/cpuinfo").exists():
+        pytest.skip("no /proc/cpuinfo")
+    assert cpu_pin.cpu_vendor(), "x86 Linux names its CPU vendor in /proc/cpuinfo"
+    assert cpu_pin.numeric_domain().startswith(f"{cpu_pin.level()}-")
+    assert environment()["numeric_domain"] == cpu_pin.numeric_domain()  # every run tags it (runtime.numeric_domain)
 
 
 def test_the_environment_names_versions_cpu_and_code_paths(tmp_path):

@@ -16,9 +16,15 @@ is what would make two machines differ.
 - ``avx2`` (default): every library on its AVX2 + FMA path (x86-64-v3), which llama.cpp's build needs
   anyway. torch's, numpy's and OpenBLAS's AVX2 code is the same code on Intel and AMD; MKL's AVX2
   branch is reproducible across Intel CPUs, while on other vendors MKL ignores it (Intel's CNR
-  documentation): there GEMMs may still round otherwise. The training loop runs 12 % slower here.
-- ``strict``: the x86-64 baseline everywhere (torch DEFAULT, MKL's COMPATIBLE branch, which MKL keeps
-  on every vendor); the training loop runs 2.0x slower here, so it is not the default.
+  documentation): there GEMMs round otherwise — measured on an AMD EPYC on 2026-12-18, where a run's numbers
+  differ from the Intel machine's. The training loop runs 12 % slower here.
+- ``strict``: the x86-64 baseline everywhere (torch DEFAULT, MKL's COMPATIBLE branch); the training loop runs
+  2.0x slower here, so it is not the default. It does not make AMD equal Intel either (the same
+  measurement): neither level gives one set of numbers across vendors.
+
+So the pin's promise is per *numeric domain* (``numeric_domain``): the pin level, the vendor, and outside Intel
+the widest ISA MKL may choose by itself. Two CPUs of one domain give the same bits; runs and test fingerprints
+name their domain.
 - ``off``: each library's own choice (benchmarks; a run records the level it ran under).
 
 The variables only act if they are set before the library reads them, so ``verify`` checks what the
@@ -132,6 +138,37 @@ def cpu_model() -> str:
     return platform.processor() or platform.machine()
 
 
+def cpu_vendor() -> str:
+    """/proc/cpuinfo's vendor_id (GenuineIntel, AuthenticAMD, ...), or "" where there is none."""
+    try:
+        with open("/proc/cpuinfo") as f:
+            for line in f:
+                if line.startswith("vendor_id"):
+                    return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return ""
+
+
+def _has_avx512f() -> bool:
+    try:
+        with open("/proc/cpuinfo") as f:
+            return any(line.startswith("flags") and " avx512f" in line for line in f)
+    except OSError:
+        return False
+
+
+def numeric_domain() -> str:
+    """The CPUs on which this process's code path gives the same bits as here: ``avx2-intel`` (every Intel
+    CPU with AVX2: MKL honours ``MKL_CBWR`` there), ``avx2-amd-avx2`` / ``avx2-amd-avx512`` (MKL ignores the pin
+    on other vendors and picks its branch by itself, at most the ISA it finds), ``strict-...`` likewise, and
+    ``off-<cpu model>`` unpinned (each library's own choice: only this CPU model)."""
+    vendor = {"GenuineIntel": "intel", "AuthenticAMD": "amd"}.get(cpu_vendor(), cpu_vendor().lower() or "unknown")
+    if not enabled():
+        return f"off-{cpu_model()}"
+    return f"{level()}-{vendor}" if vendor == "intel" else f"{level()}-{vendor}-{'avx512' if _has_avx512f() else 'avx2'}"
+
+
 def in_force() -> dict[str, str]:
     """What decides this process's numbers: the pin's state, the torch kernel family in force, numpy's
     enabled SIMD variants, the CPU. Imports torch and numpy (call it where a run starts, after ``verify``)."""
@@ -142,6 +179,7 @@ def in_force() -> dict[str, str]:
     return {
         "cpu_pin": level(),
         "cpu_model": cpu_model(),
+        "numeric_domain": numeric_domain(),
         "cpu_count": str(len(os.sched_getaffinity(0)) if hasattr(os, "sched_getaffinity") else os.cpu_count()),
         "torch_cpu_capability": torch.backends.cpu.get_cpu_capability(),
         "torch_threads": str(torch.get_num_threads()),
