@@ -229,6 +229,10 @@ def test_reproduce_runs_only_what_is_missing(tmp_path, monkeypatch):
     assert meta["launched"] == [] and meta["environment"]["version.torch"].startswith("2.")  # run_environment
     runs_csv = pd.read_csv(out / "runs.csv")
     assert runs_csv["curve/auc"].between(0, 1).all() and "curve/sustained_steps_to/0.7" in runs_csv
+    from prompted_explore.core.cpu_pin import numeric_domain
+
+    assert runs_csv["numeric_domain"].tolist() == [numeric_domain()]  # the run made here, tagged with its domain
+    assert f"| sac_shaping | {numeric_domain()} | 1 |" in (out / "summary.md").read_text()
 
 
 def test_reproduce_plans_every_part():
@@ -439,3 +443,46 @@ def test_an_embedded_llm_run_of_another_llama_build_is_neither_done_nor_shown(tm
     assert left_out == 3 and sorted(kept["tags.method"]) == ["heur", "sac"]
     with pytest.raises(ValueError, match="llm_build='newest'"):
         llm_build.counted_runs(counted, "newest")
+
+
+def test_a_run_of_another_numeric_domain_counts_by_default_is_reported_and_left_out_under_current(tmp_path):
+    """A real store with runs of three machines: tagged (AMD, this tag's era), an Intel run from before the tag (its
+    domain follows from the pin level and the CPU model) and an AMD run from before it (ISA unrecorded). ``any``
+    counts them all and domain_counts says which row mixes domains; ``current`` keeps only this domain's runs, so the
+    others are relaunched; reproduce writes the domain into runs.csv and summary.md."""
+    import mlflow
+
+    from prompted_explore.experiments import numeric_domain, reproduce
+
+    uri = f"sqlite:///{tmp_path}/mlflow.db"
+    mlflow.set_tracking_uri(uri)
+    exp = mlflow.create_experiment("prompted-explore")
+    stored = [("amd_tagged", "sac_shaping", {"runtime.numeric_domain": "avx2-amd-avx2", "runtime.cpu_pin": "avx2",
+                                             "runtime.cpu_model": "AMD EPYC"}),
+              ("intel_old", "sac_shaping", {"runtime.cpu_pin": "avx2", "runtime.cpu_model": "Intel(R) Xeon(R) Processor"}),
+              ("amd_old", "heuristic_sac_shaping", {"runtime.cpu_pin": "avx2", "runtime.cpu_model": "AMD EPYC"}),
+              ("unpinned", "heuristic_sac_shaping", {"runtime.cpu_pin": "off", "runtime.cpu_model": "AMD EPYC"}),
+              ("prepin", "random_sac_shaping", {})]
+    for h, method, tags in stored:
+        with mlflow.start_run(experiment_id=exp):
+            mlflow.log_metric("final/success_rate", 0.5)
+            mlflow.set_tags({"method": method, "seed": "0", "config_hash": h, **tags})
+    runs = load_runs(uri, "prompted-explore")
+    domains = dict(zip(runs["tags.config_hash"], numeric_domain.run_domains(runs)))
+    assert domains == {"amd_tagged": "avx2-amd-avx2", "intel_old": "avx2-intel", "amd_old": "avx2-amd-unrecorded-isa",
+                       "unpinned": "off-AMD EPYC", "prepin": "unrecorded"}
+    counts = numeric_domain.domain_counts(runs)
+    assert counts[counts["method"] == "sac_shaping"]["numeric_domain"].tolist() == ["avx2-amd-avx2", "avx2-intel"]
+    assert "| sac_shaping | avx2-intel | 1 |" in numeric_domain.domains_markdown(counts)
+    planned = {(h, 0, ()): h for h, _, _ in stored}
+    assert reproduce.missing_runs(uri, "prompted-explore", planned) == []  # any: every domain counts
+    kept, left_out = numeric_domain.counted_runs(runs, "current", "avx2-intel")
+    assert left_out == 4 and kept["tags.config_hash"].tolist() == ["intel_old"]
+    here = numeric_domain.numeric_domain()
+    missing = reproduce.missing_runs(uri, "prompted-explore", planned, numeric="current")
+    assert sorted(j[0] for j in missing) == sorted(h for h, d in domains.items() if d != here)
+    with pytest.raises(ValueError, match="numeric_domain='newest'"):
+        numeric_domain.counted_runs(runs, "newest")
+    reproduce.write_runs_csv(runs, pd.DataFrame(columns=["run_id", "step", "value"]), tmp_path)
+    written = pd.read_csv(tmp_path / "runs.csv")
+    assert dict(zip(written["tags.config_hash"], written["numeric_domain"])) == domains

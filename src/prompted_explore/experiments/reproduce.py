@@ -13,7 +13,8 @@ joblib multirun per set of overrides (methods x seeds, ``--n-jobs`` at a time), 
 invocation launches nothing. Runs live in ``--runs-dir``/<budget>/<overrides> and are launched with
 ``resume=auto``: a reproduction killed midway continues each unfinished run from its last checkpoint. A run that
 asked the embedded LLM counts only if it ran on this install's llama.cpp build (``llm_build``; ``--llm-build any``
-counts every run). Written to
+counts every run); runs of every numeric domain count unless ``--numeric-domain current`` (``numeric_domain``;
+summary.md says which rows mix domains). Written to
 ``--out``: table1.{md,csv,tex}, time_to_success.{png,pdf}, guidance_window.{png,pdf} with
 window.{md,csv}, ablation.{md,csv,tex}, runs.csv (per-run summary exported from MLflow), summary.md
 and meta.json (command, commit, wall time, seeds, what was launched).
@@ -56,6 +57,9 @@ from prompted_explore.core.run_environment import write_meta
 from prompted_explore.experiments.grids import WINDOW_GUIDES, paper_seeds, table_methods, window_t_guides
 from prompted_explore.experiments.llm_build import CHOICES as LLM_BUILDS
 from prompted_explore.experiments.llm_build import counted_runs
+from prompted_explore.experiments.numeric_domain import CHOICES as NUMERIC_DOMAINS
+from prompted_explore.experiments.numeric_domain import counted_runs as counted_in_domain
+from prompted_explore.experiments.numeric_domain import domain_counts, domains_markdown, run_domains
 from prompted_explore.run.config_compose import compose_train
 from prompted_explore.tracking.mlflow_store import configured_tracking_uri, masked_uri
 
@@ -96,18 +100,24 @@ def jobs_guides(window_jobs: list[Job]) -> list[str]:
     return [g for g in WINDOW_GUIDES if any(m == g for m, _, _ in window_jobs)]
 
 
-def stored_runs(tracking_uri: str, experiment: str, llm_build: str = "current") -> pd.DataFrame:
+def stored_runs(tracking_uri: str, experiment: str, llm_build: str = "current", numeric: str = "any") -> pd.DataFrame:
     """The store's FINISHED runs that count for this install (``llm_build.counted_runs``: an embedded-LLM run of
-    another llama build is neither done nor shown)."""
+    another llama build is neither done nor shown; with ``numeric`` current, ``numeric_domain.counted_runs``: a run
+    of another numeric domain neither)."""
     runs, other = counted_runs(load_runs(tracking_uri, experiment), llm_build)
     if other:
         print(f"{other} embedded-LLM run(s) of another llama.cpp build are not counted (tags runtime.llama_cpu_features, "
               "runtime.version.llama-cpp-python; --llm-build any counts them)", flush=True)
+    runs, elsewhere = counted_in_domain(runs, numeric)
+    if elsewhere:
+        print(f"{elsewhere} run(s) of another numeric domain are not counted (tag runtime.numeric_domain; "
+              "--numeric-domain any counts them)", flush=True)
     return runs
 
 
-def missing_runs(tracking_uri: str, experiment: str, planned: dict[Job, str], llm_build: str = "current") -> list[Job]:
-    runs = stored_runs(tracking_uri, experiment, llm_build)
+def missing_runs(tracking_uri: str, experiment: str, planned: dict[Job, str], llm_build: str = "current",
+                 numeric: str = "any") -> list[Job]:
+    runs = stored_runs(tracking_uri, experiment, llm_build, numeric)
     have = set(runs["tags.config_hash"].dropna()) if "tags.config_hash" in runs else set()
     return [job for job, h in planned.items() if h not in have]
 
@@ -165,11 +175,12 @@ def gate_fork_steps(runs: pd.DataFrame) -> dict[str, float]:
 
 
 def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]], planned: dict[Job, str],
-                  out: Path, title: str, references: pd.DataFrame | None = None, llm_build: str = "current") -> dict:
+                  out: Path, title: str, references: pd.DataFrame | None = None, llm_build: str = "current",
+                  numeric: str = "any") -> dict:
     """Everything from MLflow: per part, the FINISHED runs of its planned hashes (of this install's llama build,
     unless ``llm_build`` is any); ``references`` (the reference policies' rows, table.reference_runs) join Table I
-    and Fig. 3."""
-    runs = stored_runs(tracking_uri, experiment, llm_build)
+    and Fig. 3; summary.md and runs.csv say which numeric domain each run comes from."""
+    runs = stored_runs(tracking_uri, experiment, llm_build, numeric)
     if "tags.config_hash" not in runs:
         runs = pd.DataFrame(columns=["run_id", "tags.method", "tags.config_hash", "metrics.final/success_rate"])
     runs = runs.drop_duplicates("tags.config_hash", keep="first")  # newest first: one run per config
@@ -218,19 +229,24 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
         g = grasp_bias_table(every)
         written["grasp_bias"] = write_grasp_bias(g, out)
         sections += ["## Grasp bias: push share and success per occlusion level (final evaluation)", "",
-                     grasp_bias_md(g), ""]
+                     grasp_bias_md(g), "", "## Numeric domains", "", domains_markdown(domain_counts(every)), ""]
     (out / "summary.md").write_text("\n".join(sections) + "\n")
+    write_runs_csv(every, curves, out)
+    return written
+
+
+def write_runs_csv(every: pd.DataFrame, curves: pd.DataFrame, out: Path) -> None:
+    """runs.csv: per counted run its identity, final metrics, steps to each threshold (empty where never reached),
+    the curve columns and its numeric domain."""
     keep = [c for c in every.columns if c.startswith(("tags.method", "tags.seed", "tags.config_hash", "metrics.final/",
                                                       "metrics.time_to_success/", "run_id", "start_time", "end_time"))
             or c == "params.guidance.t_guide"]
-    table = every[keep].copy()
-    for thr in THRESHOLDS:  # steps to each threshold, empty where a run never reached it
+    table = every[keep].assign(numeric_domain=run_domains(every))
+    for thr in THRESHOLDS:
         col = f"metrics.time_to_success/{thr:g}"
         if col not in table:
             table[col] = float("nan")
-    table = table.merge(curve_columns(curves), on="run_id", how="left")
-    table.to_csv(out / "runs.csv", index=False)
-    return written
+    table.merge(curve_columns(curves), on="run_id", how="left").to_csv(out / "runs.csv", index=False)
 
 
 def curve_columns(curves: pd.DataFrame) -> pd.DataFrame:
@@ -283,6 +299,9 @@ def main(argv=None) -> int:
                     help="current: an embedded-LLM run counts only if it ran on this install's llama.cpp build (others "
                          "are relaunched and left out of the tables); any: count every run (a store made with another "
                          "install on purpose)")
+    ap.add_argument("--numeric-domain", choices=NUMERIC_DOMAINS, default="any",
+                    help="any: count runs of every numeric domain (summary.md says which row mixes them); current: "
+                         "only runs of this machine's domain (cpu_pin.numeric_domain; the others are relaunched)")
     ap.add_argument("overrides", nargs="*", help="extra Hydra overrides applied to every run (part of its identity)")
     args = ap.parse_args(argv)
     profile = dict(PROFILES[args.profile])
@@ -295,7 +314,7 @@ def main(argv=None) -> int:
     prepare_store(args.tracking_uri, args.experiment)
     jobs = planned_jobs(profile, args.parts)
     planned = planned_hashes(profile, [j for js in jobs.values() for j in js], args.overrides)
-    missing = missing_runs(args.tracking_uri, args.experiment, planned, args.llm_build)
+    missing = missing_runs(args.tracking_uri, args.experiment, planned, args.llm_build, args.numeric_domain)
     print(json.dumps({"planned": len(planned), "missing": [list(m) for m in missing]}), flush=True)
     if args.dry_run:
         return 0
@@ -304,7 +323,8 @@ def main(argv=None) -> int:
         launch(missing, profile, args.overrides, args.tracking_uri, args.n_jobs, args.runs_dir)
     out = args.out or ROOT / "experiments" / "results" / args.profile
     build_outputs(args.tracking_uri, args.experiment, jobs, planned, out, f"{args.profile} profile",
-                  references=references_for(args.reference_runs, profile, args.overrides), llm_build=args.llm_build)
+                  references=references_for(args.reference_runs, profile, args.overrides), llm_build=args.llm_build,
+                  numeric=args.numeric_domain)
     write_meta(out, "python -m prompted_explore.experiments.reproduce " + masked_uri(" ".join(argv if argv is not None else sys.argv[1:])),
                ROOT, profile=args.profile, parts=args.parts, seeds=profile["seeds"], planned_runs=len(planned),
                launched=[] if args.build_only else [list(m) for m in missing],
