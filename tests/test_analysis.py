@@ -483,6 +483,5 @@ def test_a_run_of_another_numeric_domain_counts_by_default_is_reported_and_left_
     assert sorted(j[0] for j in missing) == sorted(h for h, d in domains.items() if d != here)
     with pytest.raises(ValueError, match="numeric_domain='newest'"):
         numeric_domain.counted_runs(runs, "newest")
-    reproduce.write_runs_csv(runs, pd.DataFrame(columns=["run_id", "step", "value"]), tmp_path)
-    written = pd.read_csv(tmp_path / "runs.csv")
+    written = reproduce.runs_table(runs, pd.DataFrame(columns=["run_id", "step", "value"]))
     assert dict(zip(written["tags.config_hash"], written["numeric_domain"])) == domains

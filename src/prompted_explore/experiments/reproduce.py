@@ -52,6 +52,7 @@ from prompted_explore.analysis.table import (
     to_markdown,
     write_table,
 )
+from prompted_explore.analysis.window_test import tests_markdown, window_tests
 from prompted_explore.core.project import ROOT
 from prompted_explore.core.run_environment import write_meta
 from prompted_explore.experiments.grids import WINDOW_GUIDES, paper_seeds, table_methods, window_t_guides
@@ -223,19 +224,20 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
         w.to_csv(out / "window.csv", index=False)
         (out / "window.md").write_text(window_markdown(w) + "\n")
         written["window"] = plot_guidance_window(w, out, title=f"Guidance window ({title}; T_guide = 0: no guide)")
+        tests = write_window_tests(runs_table(part("window"), curves), jobs_guides(jobs["window"]), out)
         sections += ["## Guidance window", "", window_markdown(w), "",
-                     "![guidance window](guidance_window.png)", ""]
+                     "![guidance window](guidance_window.png)", "", tests, ""]
     if len(every):  # the grasp-bias diagnosis over every method present (sparse rows come with the ablation)
         g = grasp_bias_table(every)
         written["grasp_bias"] = write_grasp_bias(g, out)
         sections += ["## Grasp bias: push share and success per occlusion level (final evaluation)", "",
                      grasp_bias_md(g), "", "## Numeric domains", "", domains_markdown(domain_counts(every)), ""]
     (out / "summary.md").write_text("\n".join(sections) + "\n")
-    write_runs_csv(every, curves, out)
+    runs_table(every, curves).to_csv(out / "runs.csv", index=False)
     return written
 
 
-def write_runs_csv(every: pd.DataFrame, curves: pd.DataFrame, out: Path) -> None:
+def runs_table(every: pd.DataFrame, curves: pd.DataFrame) -> pd.DataFrame:
     """runs.csv: per counted run its identity, final metrics, steps to each threshold (empty where never reached),
     the curve columns and its numeric domain."""
     keep = [c for c in every.columns if c.startswith(("tags.method", "tags.seed", "tags.config_hash", "metrics.final/",
@@ -246,7 +248,16 @@ def write_runs_csv(every: pd.DataFrame, curves: pd.DataFrame, out: Path) -> None
         col = f"metrics.time_to_success/{thr:g}"
         if col not in table:
             table[col] = float("nan")
-    table.merge(curve_columns(curves), on="run_id", how="left").to_csv(out / "runs.csv", index=False)
+    return table.merge(curve_columns(curves), on="run_id", how="left")
+
+
+def write_window_tests(runs: pd.DataFrame, guides: list[str], out: Path) -> str:
+    """window_tests.{md,csv}: the paper's window claim tested per guide (analysis.window_test); returns the md."""
+    df, answers = window_tests(runs, guides)
+    df.to_csv(out / "window_tests.csv", index=False)
+    md = tests_markdown(df, answers)
+    (out / "window_tests.md").write_text(md + "\n")
+    return md
 
 
 def curve_columns(curves: pd.DataFrame) -> pd.DataFrame:
