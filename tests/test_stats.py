@@ -169,3 +169,36 @@ def test_the_window_claim_is_answered_by_its_stated_rule():
     assert "heuristic_sac_shaping@T1000" not in set(df["b"])
     md = window_test.tests_markdown(df, answers)
     assert "**heuristic_sac_shaping: not tested (short window missing)**" in md and "| heuristic_sac_shaping@T5000 |" in md
+
+
+def test_the_seed_spread_and_the_paired_test_of_equal_variances():
+    from prompted_explore.analysis import seed_spread
+
+    x = np.array([0.80, 0.84, 0.82, 0.86, 0.83])
+    sd, lo, hi = seed_spread.sd_interval(x)
+    assert sd == pytest.approx(np.std(x, ddof=1))
+    assert lo == pytest.approx(sd * np.sqrt(4 / sps.chi2.ppf(0.975, 4))) and hi == pytest.approx(sd * np.sqrt(4 / sps.chi2.ppf(0.025, 4)))
+    assert seed_spread.pitman_morgan(x, x + 0.1) == 1.0  # a shift: equal variances exactly
+    wide = np.array([0.50, 0.75, 0.62, 0.90, 0.58])
+    p = seed_spread.pitman_morgan(x, wide)
+    assert p == seed_spread.pitman_morgan(wide, x) and p < 0.05  # symmetric; a 7x larger SD is resolved on 5 pairs
+    # the statistic is r(X + Y, X - Y); by hand for one case
+    s, d = x + wide, x - wide
+    r = np.corrcoef(s, d)[0, 1]
+    assert p == pytest.approx(2 * sps.t.sf(abs(r) * np.sqrt(3 / (1 - r * r)), 3))
+    assert np.isnan(seed_spread.pitman_morgan(x[:2], wide[:2]))  # two pairs test nothing
+    runs = pd.DataFrame({"tags.method": ["llm_sac_shaping"] * 5 + ["sac_shaping"] * 5 + ["llm_sac_ppo_gate"] * 2,
+                         "tags.seed": [*range(5), *range(5), 0, 1],
+                         "metrics.final/success_rate": [*x, *wide, 0.8, 0.9]})
+    df = seed_spread.spread_table(runs, ["llm_sac_shaping", "llm_sac_ppo_gate", "sac_shaping", "random_sac_shaping"])
+    assert df["method"].tolist() == ["llm_sac_shaping", "llm_sac_ppo_gate", "sac_shaping"]  # only those present
+    llm = df.iloc[0]
+    assert llm["sd_pp"] == pytest.approx(100 * sd) and llm["sd_ratio_to_reference"] == pytest.approx(sd / np.std(wide, ddof=1))
+    assert llm["p_pitman_morgan"] == pytest.approx(p)
+    gate = df.iloc[1]
+    assert gate["paired_seeds"] == 2 and np.isnan(gate["p_pitman_morgan"])  # ratio on seeds 0-1 only, untested
+    assert gate["sd_ratio_to_reference"] == pytest.approx(np.std([0.8, 0.9], ddof=1) / np.std(wide[:2], ddof=1))
+    md = seed_spread.to_markdown(df)
+    assert "| llm_sac_ppo_gate | 2 |" in md and "| sac_shaping | 5 |" in md
+    with pytest.raises(ValueError, match="appear twice"):
+        seed_spread.spread_table(pd.concat([runs, runs.iloc[:1]]), ["llm_sac_shaping"])

@@ -43,9 +43,12 @@ from prompted_explore.analysis.curves import (
 )
 from prompted_explore.analysis.grasp_bias import grasp_bias_table, write_grasp_bias
 from prompted_explore.analysis.grasp_bias import to_markdown as grasp_bias_md
+from prompted_explore.analysis.seed_spread import spread_table
+from prompted_explore.analysis.seed_spread import to_markdown as spread_markdown
 from prompted_explore.analysis.table import (
     REFERENCE_POLICIES,
     TABLE_I,
+    at_default_window,
     load_runs,
     reference_runs,
     table_one,
@@ -231,7 +234,8 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
         g = grasp_bias_table(every)
         written["grasp_bias"] = write_grasp_bias(g, out)
         sections += ["## Grasp bias: push share and success per occlusion level (final evaluation)", "",
-                     grasp_bias_md(g), "", "## Numeric domains", "", domains_markdown(domain_counts(every)), ""]
+                     grasp_bias_md(g), "", "## Seed spread (the paper's lower-variance claim)", "",
+                     write_seed_spread(every, out), "", "## Numeric domains", "", domains_markdown(domain_counts(every)), ""]
     (out / "summary.md").write_text("\n".join(sections) + "\n")
     runs_table(every, curves).to_csv(out / "runs.csv", index=False)
     return written
@@ -249,6 +253,15 @@ def runs_table(every: pd.DataFrame, curves: pd.DataFrame) -> pd.DataFrame:
         if col not in table:
             table[col] = float("nan")
     return table.merge(curve_columns(curves), on="run_id", how="left")
+
+
+def write_seed_spread(every: pd.DataFrame, out: Path) -> str:
+    """seed_spread.{md,csv}: every method's seed spread against SAC + shaping (analysis.seed_spread)."""
+    df = spread_table(at_default_window(every), list(dict.fromkeys([*TABLE_I, *ABLATION])))  # one run per seed
+    df.to_csv(out / "seed_spread.csv", index=False)
+    md = spread_markdown(df)
+    (out / "seed_spread.md").write_text(md + "\n")
+    return md
 
 
 def write_window_tests(runs: pd.DataFrame, guides: list[str], out: Path) -> str:
