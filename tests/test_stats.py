@@ -202,3 +202,17 @@ def test_the_seed_spread_and_the_paired_test_of_equal_variances():
     assert "| llm_sac_ppo_gate | 2 |" in md and "| sac_shaping | 5 |" in md
     with pytest.raises(ValueError, match="appear twice"):
         seed_spread.spread_table(pd.concat([runs, runs.iloc[:1]]), ["llm_sac_shaping"])
+
+
+def test_the_seed_spread_cli_writes_its_table(tmp_path):
+    from prompted_explore.analysis import seed_spread
+
+    runs = pd.DataFrame({"tags.method": ["heuristic_sac_shaping"] * 6 + ["sac_shaping"] * 3,
+                         "tags.seed": [0, 1, 2, 0, 1, 2, 0, 1, 2], "params.guidance.t_guide": [5000] * 3 + [1000] * 3 + [0] * 3,
+                         "metrics.final/success_rate": [0.86, 0.85, 0.87, 0.7, 0.8, 0.6, 0.6, 0.7, 0.65]})
+    runs.to_csv(tmp_path / "runs.csv", index=False)
+    assert seed_spread.main(["--runs-csv", str(tmp_path / "runs.csv"), "--out", str(tmp_path / "out")]) == 0
+    df = pd.read_csv(tmp_path / "out" / "seed_spread.csv")
+    assert df["method"].tolist() == ["heuristic_sac_shaping", "sac_shaping"]  # the window's other runs dropped
+    assert df.loc[0, "sd_pp"] == pytest.approx(1.0) and df.loc[0, "seeds"] == 3
+    assert "| heuristic_sac_shaping | 3 |" in (tmp_path / "out" / "seed_spread.md").read_text()

@@ -7,11 +7,15 @@ which share scenes and initial networks — the Pitman–Morgan test of equal va
 correlation of X + Y with X − Y is zero exactly when var X = var Y). Two-sided, unadjusted, reported beside the
 tables: the project's pre-registered tests are the confirmation's (experiments/protocols/confirm.md). Five seeds
 resolve only a large ratio; "not resolved" is the expected answer for a modest one.
+
+    python -m prompted_explore.analysis.seed_spread --runs-csv experiments/results/confirm/runs.csv --out DIR
 """
 
 from __future__ import annotations
 
+import argparse
 import math
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -78,3 +82,28 @@ def to_markdown(df: pd.DataFrame, reference: str = "sac_shaping") -> str:
         lines.append(f"| {r.method} | {r.seeds} | {f(r.sd_pp)} [{f(r.sd_lo)}, {f(r.sd_hi)}] | {r.paired_seeds} | "
                      f"{f(r.sd_ratio_to_reference, 2)} | {f(r.p_pitman_morgan, 3)} |")
     return "\n".join(lines)
+
+
+def main(argv=None) -> int:
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--runs-csv", nargs="+", required=True, type=Path, help="runs.csv of make reproduce-table")
+    ap.add_argument("--methods", nargs="+", default=None, help="default: every method in the files")
+    ap.add_argument("--reference", default="sac_shaping")
+    ap.add_argument("--t-guide", type=int, default=5000, help="the guided runs' window kept (runs.csv of a window part "
+                    "holds several per seed; unguided runs, T = 0, are always kept)")
+    ap.add_argument("--out", type=Path, required=True)
+    args = ap.parse_args(argv)
+    runs = pd.concat([pd.read_csv(p) for p in args.runs_csv], ignore_index=True)
+    if "params.guidance.t_guide" in runs:
+        t = pd.to_numeric(runs["params.guidance.t_guide"], errors="coerce").fillna(0)
+        runs = runs[t.isin([0, args.t_guide])]
+    df = spread_table(runs, args.methods or list(dict.fromkeys(runs["tags.method"])), args.reference)
+    args.out.mkdir(parents=True, exist_ok=True)
+    df.to_csv(args.out / "seed_spread.csv", index=False)
+    (args.out / "seed_spread.md").write_text(to_markdown(df, args.reference) + "\n")
+    print(to_markdown(df, args.reference))
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
