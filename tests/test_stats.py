@@ -169,6 +169,12 @@ def test_the_window_claim_is_answered_by_its_stated_rule():
     assert "heuristic_sac_shaping@T1000" not in set(df["b"])
     md = window_test.tests_markdown(df, answers)
     assert "**heuristic_sac_shaping: not tested (short window missing)**" in md and "| heuristic_sac_shaping@T5000 |" in md
+    # a sweep planning more seeds than the runs have: the same answer, marked interim until every seed is in
+    _, answers = window_test.window_tests(runs, ["heuristic_sac_shaping"], reps=500, planned={"heuristic_sac_shaping": 5})
+    assert answers == {"heuristic_sac_shaping": "partly (short)"}
+    two = runs[runs["tags.seed"] < 2]
+    _, answers = window_test.window_tests(two, ["heuristic_sac_shaping"], reps=500, planned={"heuristic_sac_shaping": 5})
+    assert answers["heuristic_sac_shaping"].endswith("(interim: 2 of 5 planned seeds)")
 
 
 def test_the_seed_spread_and_the_paired_test_of_equal_variances():

@@ -12,6 +12,10 @@ are one Holm family per guide, tested in the claimed direction (T = 5,000 better
 - **no** — none confirmed: the seeds did not resolve the claim (no evidence of no effect either);
 - **not tested** — a needed window has fewer than two seeds in common with T = 5,000.
 
+Until both the short and the long window have every planned seed in common with T = 5,000, the answer is marked
+**interim (n of N planned seeds)**: the rule is the same, but a later seed can change it either way (added on
+2026-12-18 after 5 of the heuristic guide's 20 window runs, whose two-seed answer read as final).
+
 Every other window (0, 2,500, 10,000) against 5,000, and the area under the evaluation curve, is reported
 beside them, untested (``p_holm`` empty). The rule was written on 2026-12-18 after 3 of the heuristic guide's 20
 window runs and none of the LLM's (experiments/results/window/README.md says which).
@@ -45,17 +49,22 @@ def _seeds(runs: pd.DataFrame, method: str) -> set[int]:
     return set(runs.loc[runs["tags.method"] == method, "tags.seed"].astype(int))
 
 
-def guide_tests(runs: pd.DataFrame, guide: str, censor_at: float, reps: int) -> tuple[pd.DataFrame, str]:
-    """One guide's window comparisons (``stats.comparisons`` rows plus ``guide``) and its answer."""
+def guide_tests(runs: pd.DataFrame, guide: str, censor_at: float, reps: int,
+                planned: int | None = None) -> tuple[pd.DataFrame, str]:
+    """One guide's window comparisons (``stats.comparisons`` rows plus ``guide``) and its answer; with ``planned``
+    (the seeds the sweep plans per window) an answer from fewer common seeds is marked interim."""
     rows = window_runs(runs, guide)
     ref = label(guide, DEFAULT)
     windows = sorted({int(m.rsplit("@T", 1)[1]) for m in rows["tags.method"]} - {DEFAULT})
-    pairs = [(ref, label(guide, t)) for t in windows if len(_seeds(rows, ref) & _seeds(rows, label(guide, t))) >= 2]
+    common = {t: len(_seeds(rows, ref) & _seeds(rows, label(guide, t))) for t in windows}
+    pairs = [(ref, label(guide, t)) for t in windows if common[t] >= 2]
     family = [p for p in pairs if p[1] in (label(guide, SHORT), label(guide, LONG))]
     if not pairs:
         return pd.DataFrame(), "not tested"
     df = comparisons(rows, pairs, censor_at, reps, family=family, claimed=family).assign(guide=guide)
-    return df, answer(df, guide)
+    n = min(common.get(SHORT, 0), common.get(LONG, 0))
+    interim = planned is not None and n < planned
+    return df, answer(df, guide) + (f" (interim: {n} of {planned} planned seeds)" if interim else "")
 
 
 def answer(df: pd.DataFrame, guide: str) -> str:
@@ -72,12 +81,12 @@ def answer(df: pd.DataFrame, guide: str) -> str:
             (False, False): "no"}[(short, long)]
 
 
-def window_tests(runs: pd.DataFrame, guides: list[str], censor_at: float = 30_000,
-                 reps: int = 20_000) -> tuple[pd.DataFrame, dict[str, str]]:
-    """Every guide's window comparisons, one frame, and the answer per guide."""
+def window_tests(runs: pd.DataFrame, guides: list[str], censor_at: float = 30_000, reps: int = 20_000,
+                 planned: dict[str, int] | None = None) -> tuple[pd.DataFrame, dict[str, str]]:
+    """Every guide's window comparisons, one frame, and the answer per guide (``planned``: seeds per guide)."""
     frames, answers = [], {}
     for guide in guides:
-        df, answers[guide] = guide_tests(runs, guide, censor_at, reps)
+        df, answers[guide] = guide_tests(runs, guide, censor_at, reps, (planned or {}).get(guide))
         frames.append(df)
     frames = [f for f in frames if not f.empty]
     return (pd.concat(frames, ignore_index=True) if frames else pd.DataFrame()), answers

@@ -227,7 +227,7 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
         w.to_csv(out / "window.csv", index=False)
         (out / "window.md").write_text(window_markdown(w) + "\n")
         written["window"] = plot_guidance_window(w, out, title=f"Guidance window ({title}; T_guide = 0: no guide)")
-        tests = write_window_tests(runs_table(part("window"), curves), jobs_guides(jobs["window"]), out)
+        tests = write_window_tests(runs_table(part("window"), curves), jobs["window"], out)
         sections += ["## Guidance window", "", window_markdown(w), "",
                      "![guidance window](guidance_window.png)", "", tests, ""]
     if len(every):  # the grasp-bias diagnosis over every method present (sparse rows come with the ablation)
@@ -264,9 +264,11 @@ def write_seed_spread(every: pd.DataFrame, out: Path) -> str:
     return md
 
 
-def write_window_tests(runs: pd.DataFrame, guides: list[str], out: Path) -> str:
-    """window_tests.{md,csv}: the paper's window claim tested per guide (analysis.window_test); returns the md."""
-    df, answers = window_tests(runs, guides)
+def write_window_tests(runs: pd.DataFrame, window_jobs: list[Job], out: Path) -> str:
+    """window_tests.{md,csv}: the paper's window claim tested per guide (analysis.window_test), an answer from
+    fewer seeds than the part plans marked interim; returns the md."""
+    planned = {g: len({s for m, s, extra in window_jobs if m == g and extra}) for g in jobs_guides(window_jobs)}
+    df, answers = window_tests(runs, list(planned), planned=planned)
     df.to_csv(out / "window_tests.csv", index=False)
     md = tests_markdown(df, answers)
     (out / "window_tests.md").write_text(md + "\n")
