@@ -222,3 +222,30 @@ def test_the_seed_spread_cli_writes_its_table(tmp_path):
     assert df["method"].tolist() == ["heuristic_sac_shaping", "sac_shaping"]  # the window's other runs dropped
     assert df.loc[0, "sd_pp"] == pytest.approx(1.0) and df.loc[0, "seeds"] == 3
     assert "| heuristic_sac_shaping | 3 |" in (tmp_path / "out" / "seed_spread.md").read_text()
+
+
+def test_the_domain_effect_pairs_one_methods_seeds_across_numeric_domains(tmp_path):
+    from prompted_explore.analysis import domain_effect
+
+    seeds = range(5)
+    base = [0.60, 0.66, 0.70, 0.63, 0.68]
+    rows = [{"run_id": f"{d}{s}", "tags.method": m, "tags.seed": s, "numeric_domain": d,
+             "metrics.final/success_rate": base[s] + shift + (0.01 * s if d == "amd" else 0.0),
+             "curve/sustained_steps_to/0.7": 10_000.0 + 1_000 * s, "curve/auc": 0.5}
+            for m, shift in (("sac_shaping", 0.0), ("heuristic_sac_shaping", 0.2))
+            for d in ("intel", "amd") for s in seeds if not (m == "heuristic_sac_shaping" and d == "amd")]
+    runs = pd.DataFrame(rows)
+    df = domain_effect.domain_effect(pd.concat([runs, runs.iloc[:3]]), ["sac_shaping", "heuristic_sac_shaping"],
+                                     reps=500)  # a run listed twice counts once
+    assert set(zip(df["a"], df["b"])) == {("sac_shaping@amd", "sac_shaping@intel")}  # one domain: no pair
+    success = df[df["metric"] == "final success"].iloc[0]
+    assert success["n"] == 5 and success["diff_a_minus_b"] == pytest.approx(0.02)  # mean of 0.01 * seed
+    assert df["p_holm"].isna().all()  # reported, not tested
+    with pytest.raises(ValueError, match="numeric_domain"):
+        domain_effect.by_domain(runs.drop(columns="numeric_domain"), ["sac_shaping"])
+    with pytest.raises(ValueError, match="two numeric domains"):
+        domain_effect.domain_effect(runs, ["heuristic_sac_shaping"], reps=500)
+    runs.to_csv(tmp_path / "runs.csv", index=False)
+    assert domain_effect.main(["--runs-csv", str(tmp_path / "runs.csv"), "--methods", "sac_shaping",
+                               "--reps", "500", "--out", str(tmp_path / "out")]) == 0
+    assert "| sac_shaping@amd | sac_shaping@intel | final success | 5 |" in (tmp_path / "out/domain_effect.md").read_text()
