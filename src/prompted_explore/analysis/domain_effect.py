@@ -23,7 +23,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from prompted_explore.analysis.stats import comparisons, to_markdown
+from prompted_explore.analysis.stats import comparisons, write_comparisons
 
 
 def by_domain(runs: pd.DataFrame, methods: list[str]) -> pd.DataFrame:
@@ -64,11 +64,7 @@ def main(argv=None) -> int:
     ap.add_argument("--out", type=Path, required=True)
     args = ap.parse_args(argv)
     runs = pd.concat([pd.read_csv(p) for p in args.runs_csv], ignore_index=True)
-    df = domain_effect(runs, args.methods, args.censor_at, args.reps)
-    args.out.mkdir(parents=True, exist_ok=True)
-    df.to_csv(args.out / "domain_effect.csv", index=False)
-    (args.out / "domain_effect.md").write_text(to_markdown(df) + "\n")
-    print(to_markdown(df))
+    write_comparisons(domain_effect(runs, args.methods, args.censor_at, args.reps), args.out, "domain_effect")
     return 0
 
 

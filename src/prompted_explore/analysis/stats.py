@@ -235,6 +235,14 @@ def to_markdown(df: pd.DataFrame) -> str:
     return "\n".join(lines)
 
 
+def write_comparisons(df: pd.DataFrame, out: Path, stem: str) -> None:
+    """``<stem>.{csv,md}`` in ``out`` (created), and the table printed: what every comparison CLI leaves behind."""
+    out.mkdir(parents=True, exist_ok=True)
+    df.to_csv(out / f"{stem}.csv", index=False)
+    (out / f"{stem}.md").write_text(to_markdown(df) + "\n")
+    print(to_markdown(df))
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--runs-csv", nargs="+", required=True, type=Path)
@@ -251,11 +259,7 @@ def main(argv=None) -> int:
     pairs = [tuple(p.split(":", 1)) for p in args.pairs]
     family = [tuple(p.split(":", 1)) for p in args.family]
     claimed = [tuple(p.split(":", 1)) for p in args.claimed]
-    df = comparisons(runs, pairs, args.censor_at, args.reps, family, claimed)
-    args.out.mkdir(parents=True, exist_ok=True)
-    df.to_csv(args.out / "comparisons.csv", index=False)
-    (args.out / "comparisons.md").write_text(to_markdown(df) + "\n")
-    print(to_markdown(df))
+    write_comparisons(comparisons(runs, pairs, args.censor_at, args.reps, family, claimed), args.out, "comparisons")
     return 0
 
 
