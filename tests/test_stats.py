@@ -243,6 +243,8 @@ def test_the_domain_effect_pairs_one_methods_seeds_across_numeric_domains(tmp_pa
     assert df["p_holm"].isna().all()  # reported, not tested
     with pytest.raises(ValueError, match="numeric_domain"):
         domain_effect.by_domain(runs.drop(columns="numeric_domain"), ["sac_shaping"])
+    with pytest.raises(ValueError, match="have no numeric_domain"):
+        domain_effect.by_domain(runs.assign(numeric_domain=None), ["sac_shaping"])
     with pytest.raises(ValueError, match="two numeric domains"):
         domain_effect.domain_effect(runs, ["heuristic_sac_shaping"], reps=500)
     runs.to_csv(tmp_path / "runs.csv", index=False)

@@ -30,6 +30,9 @@ def by_domain(runs: pd.DataFrame, methods: list[str]) -> pd.DataFrame:
     """The methods' runs, each relabelled ``<method>@<domain>`` so ``stats.comparisons`` compares domains."""
     if "numeric_domain" not in runs:
         raise ValueError("runs.csv has no numeric_domain column (reproduce writes it since 60f6396)")
+    if runs["numeric_domain"].isna().any():
+        raise ValueError(f"{int(runs['numeric_domain'].isna().sum())} runs have no numeric_domain (reproduce writes "
+                         "'unrecorded' where it cannot tell); fill it before comparing domains")
     rows = runs[runs["tags.method"].isin(methods)].drop_duplicates("run_id").copy()
     rows["tags.method"] = rows["tags.method"] + "@" + rows["numeric_domain"].astype(str)
     return rows
