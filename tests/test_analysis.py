@@ -174,6 +174,13 @@ def test_guidance_window_summary_by_hand(fixture_store, tmp_path):
     assert w.loc[500, "success_pct"] == pytest.approx(90.0) and w.loc[500, "reached"] == 3
     assert w.loc[1000, "steps_to_0.7"] == pytest.approx(1000.0) and w.loc[1000, "reached"] == 1
     assert "| LLM | 1000 | 2 | 70.0 ± 254.1 | 1000 (1/2) |" in window_markdown(w.reset_index())
+    # sustained steps over every run, a run that never holds 0.7 censored at the budget (here the last eval, 1,500):
+    # at T 500 one run of three holds it from 500, so the upper median is "never" and the range 500 to never
+    assert w.loc[500, "sustained_steps_to_0.7"] == 500 and w.loc[500, "sustained_reached"] == 1
+    assert (w.loc[500, ["sustained_steps_to_0.7_median", "sustained_steps_to_0.7_min", "sustained_steps_to_0.7_max"]]
+            .tolist() == [1500, 500, 1500])
+    assert "| 500 (1/3) | never (500–never) |" in window_markdown(w.reset_index())
+    assert "| never (0/2) | never |" in window_markdown(w.reset_index())
     assert set(w["guide"]) == {"LLM"}
     # two guides: the unguided runs are each guide's T_guide = 0, the guides' own runs stay apart
     both = window_summary(runs, success_curves(fixture_store, runs), guides=("llm_sac_shaping", "heuristic_sac_shaping"))
@@ -485,3 +492,18 @@ def test_a_run_of_another_numeric_domain_counts_by_default_is_reported_and_left_
         numeric_domain.counted_runs(runs, "newest")
     written = reproduce.runs_table(runs, pd.DataFrame(columns=["run_id", "step", "value"]))
     assert dict(zip(written["tags.config_hash"], written["numeric_domain"])) == domains
+
+
+def test_censored_sustained_steps_use_the_budget_and_the_upper_median():
+    """Runs that never sustain 0.7 count at their budget; the upper median is an observed value (4 runs: the 3rd)."""
+    import pandas as pd
+
+    from prompted_explore.analysis.curves import _budget, _censored_summary
+
+    group = pd.DataFrame({"run_id": ["a", "b"], "params.budget.total_steps": ["30000", "30000"]})
+    curves = pd.DataFrame({"run_id": ["a", "b"], "step": [1000, 2000]})
+    assert _budget(group, curves) == 30000
+    assert _budget(group.drop(columns="params.budget.total_steps"), curves) == 2000  # no budget: the last evaluation
+    steps = pd.Series([float("nan"), 3000.0, 5000.0, 4000.0])
+    assert _censored_summary(steps, 30000) == {"median": 5000, "min": 3000, "max": 30000, "budget": 30000}
+    assert _censored_summary(steps.iloc[:2], 30000)["median"] == 30000  # half never: the median is "never"

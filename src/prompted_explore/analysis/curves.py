@@ -155,7 +155,12 @@ GUIDE_LABELS = {"llm_sac_shaping": "LLM", "geometry_sac_shaping": "LLM, no ready
 def window_summary(runs: pd.DataFrame, curves: pd.DataFrame, threshold: float = 0.7,
                    guides: tuple[str, ...] = ("llm_sac_shaping",), unguided: str = "sac_shaping") -> pd.DataFrame:
     """Per guide and T_guide (the unguided SAC + shaping runs are every guide's T_guide = 0): final success,
-    the first step at ``threshold`` and the sustained one (three evaluations averaging it), and the AUC."""
+    the first step at ``threshold`` and the sustained one (three evaluations averaging it), and the AUC.
+
+    The sustained steps come twice: mean ± t-CI over the runs that hold the threshold (as before), and a summary that
+    counts every run, one that never holds it censored at its budget (``params.budget.total_steps``, else the last
+    evaluation step): the upper median (an observed value, never an average of a step and the censored budget) and
+    the min-max range. A t-interval over two runs that hold it reaches below zero steps; the censored summary cannot."""
     runs = runs[runs["tags.method"].isin([*guides, unguided])].copy()
     runs["t_guide"] = [0 if r["tags.method"] == unguided else _t_guide(r) for _, r in runs.iterrows()]
     mine = curves[curves["run_id"].isin(runs["run_id"])]
@@ -172,33 +177,68 @@ def window_summary(runs: pd.DataFrame, curves: pd.DataFrame, threshold: float = 
             tm, th, _ = mean_ci(reached.tolist())
             hm, hh, _ = mean_ci(held.tolist())
             am, ah, _ = mean_ci(auc.reindex(g["run_id"]).dropna().tolist())
-            rows.append({"guide": GUIDE_LABELS.get(guide, guide), "t_guide": int(t), "seeds": n, "success_pct": s,
+            censored = _censored_summary(sustained.reindex(g["run_id"]), _budget(g, mine))
+            rows.append({**{f"sustained_{key}_{k}": v for k, v in censored.items()},"guide": GUIDE_LABELS.get(guide, guide), "t_guide": int(t), "seeds": n, "success_pct": s,
                          "success_ci95": sh, key: tm, f"{key}_ci95": th, "reached": int(len(reached)),
                          f"sustained_{key}": hm, f"sustained_{key}_ci95": hh, "sustained_reached": int(len(held)),
                          "auc": am, "auc_ci95": ah})
     cols = ["guide", "t_guide", "seeds", "success_pct", "success_ci95", key, f"{key}_ci95", "reached",
-            f"sustained_{key}", f"sustained_{key}_ci95", "sustained_reached", "auc", "auc_ci95"]
+            f"sustained_{key}", f"sustained_{key}_ci95", "sustained_reached", "auc", "auc_ci95",
+            *(f"sustained_{key}_{k}" for k in ("median", "min", "max", "budget"))]
     return pd.DataFrame(rows, columns=cols).sort_values(["guide", "t_guide"]).reset_index(drop=True)
+
+
+def _budget(group: pd.DataFrame, curves: pd.DataFrame) -> float:
+    """The steps a run that never sustains the threshold is censored at: the runs' budget, else their last evaluation."""
+    if "params.budget.total_steps" in group:
+        steps = pd.to_numeric(group["params.budget.total_steps"], errors="coerce").dropna()
+        if len(steps):
+            return float(steps.max())
+    return float(curves.loc[curves["run_id"].isin(group["run_id"]), "step"].max())
+
+
+def _censored_summary(steps: pd.Series, budget: float) -> dict[str, float]:
+    """Upper median, min and max of per-run steps with the runs that never got there (NaN) counted at the budget;
+    the median is the budget itself where half the runs or more never got there (reported as "never")."""
+    values = np.sort(steps.fillna(budget).to_numpy(dtype=float))
+    if not len(values):
+        return {"median": float("nan"), "min": float("nan"), "max": float("nan"), "budget": budget}
+    return {"median": float(values[len(values) // 2]), "min": float(values[0]), "max": float(values[-1]),
+            "budget": budget}
 
 
 def window_markdown(summary: pd.DataFrame, threshold: float = 0.7) -> str:
     key = f"steps_to_{threshold:g}"
     lines = [f"| guide | T_guide | seeds | final success % (mean ± 95 % CI) | steps to {threshold:g}, first (runs "
-             f"reaching it) | steps to {threshold:g}, sustained (runs) | AUC |", "|---|---|---|---|---|---|---|"]
+             f"reaching it) | steps to {threshold:g}, sustained (runs) | sustained, every run: upper median "
+             f"(min–max; never = censored at the budget) | AUC |", "|---|---|---|---|---|---|---|---|"]
     for _, r in summary.iterrows():
         n = int(r["seeds"])
         first = "never" if math.isnan(r[key]) else _pm(r[key], r[key + "_ci95"], 0)
         held = "never" if math.isnan(r["sustained_" + key]) else _pm(r["sustained_" + key], r[f"sustained_{key}_ci95"], 0)
         auc = "–" if math.isnan(r["auc"]) else _pm(r["auc"], r["auc_ci95"], 3)
         lines.append(f"| {r['guide']} | {int(r['t_guide'])} | {n} | {_pm(r['success_pct'], r['success_ci95'])} | "
-                     f"{first} ({int(r['reached'])}/{n}) | {held} ({int(r['sustained_reached'])}/{n}) | {auc} |")
+                     f"{first} ({int(r['reached'])}/{n}) | {held} ({int(r['sustained_reached'])}/{n}) | "
+                     f"{_censored_text(r, 'sustained_' + key)} | {auc} |")
     return "\n".join(lines)
+
+
+def _censored_text(row: pd.Series, prefix: str) -> str:
+    """ "median (min–max)", each value at the budget written "never"."""
+    budget = row[f"{prefix}_budget"]
+
+    def one(v: float) -> str:
+        return "–" if math.isnan(v) else "never" if v >= budget else f"{v:,.0f}"
+
+    low, high = one(row[f"{prefix}_min"]), one(row[f"{prefix}_max"])
+    return one(row[f"{prefix}_median"]) + ("" if low == high else f" ({low}–{high})")
 
 
 def plot_guidance_window(summary: pd.DataFrame, out: Path, threshold: float = 0.7,
                          title: str | None = None) -> dict[str, Path]:
-    """Per guide, against T_guide: final success (left) and the sustained steps to the threshold (right,
-    runs that held it; k/n annotated)."""
+    """Per guide, against T_guide: final success (left, mean and t-CI) and the sustained steps to the threshold
+    (right: every run, a run that never held it censored at the budget; upper median, bars min to max; k/n of the
+    runs that held it annotated; the dashed line is the budget, "never")."""
     import matplotlib
 
     matplotlib.use("Agg")
@@ -209,12 +249,20 @@ def plot_guidance_window(summary: pd.DataFrame, out: Path, threshold: float = 0.
     for guide, g in summary.groupby("guide", sort=False):
         x = g["t_guide"].to_numpy()
         a.errorbar(x, g["success_pct"], yerr=g["success_ci95"].fillna(0), marker="o", capsize=3, label=guide)
-        b.errorbar(x, g[key], yerr=g[f"{key}_ci95"].fillna(0), marker="o", capsize=3, label=guide)
-        for xi, yi, k, n in zip(x, g[key], g["sustained_reached"], g["seeds"]):
+        med = g[f"{key}_median"].to_numpy(dtype=float)
+        span = np.vstack([med - g[f"{key}_min"].to_numpy(dtype=float), g[f"{key}_max"].to_numpy(dtype=float) - med])
+        b.errorbar(x, med, yerr=np.nan_to_num(span), marker="o", capsize=3, label=guide)
+        for xi, yi, k, n in zip(x, med, g["sustained_reached"], g["seeds"]):
             b.annotate(f"{k}/{n}", (xi, 0 if np.isnan(yi) else yi), textcoords="offset points", xytext=(4, 4), fontsize=7)
+    budget = summary[f"{key}_budget"].max()
+    if not np.isnan(budget):
+        b.axhline(budget, ls="--", lw=0.8, color="grey")
+        b.annotate("never (censored at the budget)", (0, budget), textcoords="offset points", xytext=(2, -10),
+                   fontsize=7, color="grey")
+        b.set_ylim(0, budget * 1.08)
     a.set_ylabel("final success % (mean, 95 % CI)")
     a.set_ylim(-2, 102)
-    b.set_ylabel(f"sustained steps to {threshold:g} (runs holding it)")
+    b.set_ylabel(f"sustained steps to {threshold:g} (upper median, min–max)")
     for ax in (a, b):
         ax.set_xlabel("T_guide (env steps)")
         ax.grid(alpha=0.3)
