@@ -11,3 +11,6 @@ for job in $1; do
   bash "$here/queue_2026-12-18.sh" "$job"
   flock "$out/save.lock" bash "$here/session_store.sh" save
 done
+# Then, per lane, the heuristic guide at T = 5,000 on this AMD machine (seeds 0-4; their Intel runs of 2026-12-16 stay
+# in the store): every window pair against T = 5,000 then lies in one numeric domain (the 2026-12-22 note):
+#   (while kill -0 <lane pid>; do sleep 20; done; WT=/work/wt2 bash .../queue_2026-12-24.sh "heuristic_sac_shaping:0 ...") &
