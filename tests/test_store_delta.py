@@ -99,3 +99,12 @@ def test_a_delta_for_a_table_the_store_lacks_is_refused(tmp_path):
     with pytest.raises(ValueError, match="tables not in the store .*: metrics, tags"):
         apply_delta(other, tmp_path / "d.sqlite.gz")
     assert sqlite3.connect(other).execute("SELECT count(*) FROM runs").fetchone() == (0,)  # nothing applied
+
+
+def test_a_missing_store_is_an_error_not_an_empty_store(tmp_path):
+    ref = _store(tmp_path / "ref.db")
+    with pytest.raises(FileNotFoundError, match="no store at .*nope.db"):
+        make_delta(tmp_path / "nope.db", ref, tmp_path / "d.sqlite.gz")
+    with pytest.raises(FileNotFoundError, match="no store at .*nope.db"):
+        make_delta(ref, tmp_path / "nope.db", tmp_path / "d.sqlite.gz")
+    assert not (tmp_path / "nope.db").exists() and not (tmp_path / "d.sqlite.gz").exists()

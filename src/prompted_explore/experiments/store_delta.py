@@ -52,6 +52,13 @@ def _same_schema(db: sqlite3.Connection, other: str) -> None:
             raise ValueError(f"table {table} has other columns in the two stores")
 
 
+def _existing(*paths: Path) -> None:
+    """sqlite3.connect and ATTACH create a missing file as an empty store: refuse a path that is not there instead."""
+    for path in paths:
+        if not Path(path).is_file():
+            raise FileNotFoundError(f"no store at {path}")
+
+
 def _ungzipped(path: Path, tmp: Path) -> Path:
     """A .gz file's content in tmp (a plain file is used as it is)."""
     if path.suffix != ".gz":
@@ -93,6 +100,7 @@ def _fill_delta(db: sqlite3.Connection) -> dict[str, tuple[int, int]]:
 
 def apply_delta(store: Path, delta: Path) -> dict[str, tuple[int, int]]:
     """Apply one delta (plain or .gz) to a plain SQLite store in place; per table (rows put, keys deleted)."""
+    _existing(store, delta)
     with tempfile.TemporaryDirectory() as tmp:
         plain = _ungzipped(Path(delta), Path(tmp))
         db = sqlite3.connect(store)
@@ -124,6 +132,7 @@ def apply_delta(store: Path, delta: Path) -> dict[str, tuple[int, int]]:
 
 def differences(a: Path, b: Path) -> dict[str, int]:
     """Rows in one store and not the other, per table (empty: the two hold the same rows)."""
+    _existing(a, b)
     db = sqlite3.connect(a)
     try:
         db.execute("ATTACH DATABASE ? AS other", (str(b),))
@@ -141,6 +150,7 @@ def differences(a: Path, b: Path) -> dict[str, int]:
 
 def build(base: Path, deltas: list[Path], out: Path) -> None:
     """A plain store at out: the base (plain or .gz) with each delta applied in the order given."""
+    _existing(base, *deltas)
     with tempfile.TemporaryDirectory() as tmp:
         part = out.with_name(out.name + ".part")
         shutil.copyfile(_ungzipped(Path(base), Path(tmp)), part)
@@ -153,6 +163,7 @@ def make_delta(current: Path, reference: Path, out: Path) -> dict[str, tuple[int
     """Write the gzipped delta that turns the plain store `reference` into `current`; checked before it is written.
 
     `current` may be in use (a run logging to it): its rows are read from a consistent copy (sqlite backup)."""
+    _existing(current, reference)
     with tempfile.TemporaryDirectory() as tmp:
         snap, plain = Path(tmp) / "current.sqlite", Path(tmp) / "delta.sqlite"
         with sqlite3.connect(current) as src, sqlite3.connect(snap) as dst:
