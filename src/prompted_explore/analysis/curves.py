@@ -262,7 +262,7 @@ def plot_guidance_window(summary: pd.DataFrame, out: Path, threshold: float = 0.
         b.set_ylim(0, budget * 1.08)
     a.set_ylabel("final success % (mean, 95 % CI)")
     a.set_ylim(-2, 102)
-    b.set_ylabel(f"sustained steps to {threshold:g} (upper median, min–max)")
+    b.set_ylabel(f"sustained steps to {threshold:g}\n(upper median, min–max over runs)")
     for ax in (a, b):
         ax.set_xlabel("T_guide (env steps)")
         ax.grid(alpha=0.3)
