@@ -116,6 +116,7 @@ def plot_time_to_success(curves: pd.DataFrame, out: Path, threshold: float = 0.7
     summary = curve_summary(curves)
     reach = steps_to_threshold(curves, threshold)
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
+    crossings = 0  # threshold labels drawn so far: each next one sits lower, so neighbours do not overprint
     for method, label in methods.items():
         s = summary[summary["method"] == method].sort_values("step")
         start = (starts or {}).get(method)
@@ -134,8 +135,9 @@ def plot_time_to_success(curves: pd.DataFrame, out: Path, threshold: float = 0.7
         if len(crossed):  # where the mean curve first reaches the threshold
             x = float(crossed["step"].iloc[0])
             ax.axvline(x, color=line.get_color(), ls=":", lw=1)
-            ax.annotate(f"{x:,.0f}", (x, threshold), textcoords="offset points", xytext=(3, -12),
+            ax.annotate(f"{x:,.0f}", (x, threshold), textcoords="offset points", xytext=(3, -12 - 10 * crossings),
                         color=line.get_color(), fontsize=8)
+            crossings += 1
     for label, value in (references or {}).items():
         ax.axhline(value, color="black", ls="-.", lw=1, label=f"{label}: {value:.3f}")
     ax.axhline(threshold, color="grey", ls="--", lw=1)
@@ -143,7 +145,8 @@ def plot_time_to_success(curves: pd.DataFrame, out: Path, threshold: float = 0.7
     ax.set_ylabel("eval success rate (deterministic, LLM off)")
     ax.set_ylim(-0.02, 1.02)
     ax.set_title(title or "Time to success")
-    ax.legend(fontsize=7, loc="lower right")  # the curves rise through the upper left and run along the top
+    # below the axes: inside, five or more entries cover the early curves the figure is about (saved with bbox tight)
+    ax.legend(fontsize=7, loc="upper left", bbox_to_anchor=(0.0, -0.14), borderaxespad=0.0)
     ax.grid(alpha=0.3)
     return _save(fig, Path(out), stem)
 
