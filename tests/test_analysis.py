@@ -507,3 +507,22 @@ def test_censored_sustained_steps_use_the_budget_and_the_upper_median():
     steps = pd.Series([float("nan"), 3000.0, 5000.0, 4000.0])
     assert _censored_summary(steps, 30000) == {"median": 5000, "min": 3000, "max": 30000, "budget": 30000}
     assert _censored_summary(steps.iloc[:2], 30000)["median"] == 30000  # half never: the median is "never"
+
+
+def test_runs_table_columns_do_not_depend_on_the_stores_column_order():
+    """runs.csv's columns come identity first, then the metrics by name, whatever order MLflow hands them in (it
+    varied between two builds of one store, so a rebuild that changed no number still rewrote every line)."""
+    import pandas as pd
+
+    from prompted_explore.experiments import reproduce
+
+    every = pd.DataFrame({"metrics.final/success_rate": [0.5], "tags.seed": ["0"], "run_id": ["a"],
+                          "metrics.final/avg_steps": [2.0], "tags.method": ["sac_shaping"], "tags.config_hash": ["h"],
+                          "metrics.time_to_success/0.7": [3000.0], "params.other": ["dropped"]})
+    curves = pd.DataFrame(columns=["run_id", "step", "value"])
+    first = reproduce.runs_table(every, curves)
+    second = reproduce.runs_table(every[list(reversed(every.columns))], curves)
+    assert list(first.columns) == list(second.columns)
+    assert list(first.columns)[:4] == ["run_id", "tags.method", "tags.seed", "tags.config_hash"]
+    assert "params.other" not in first.columns
+    assert first.iloc[0]["metrics.final/success_rate"] == 0.5

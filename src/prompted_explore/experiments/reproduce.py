@@ -243,10 +243,12 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
 
 def runs_table(every: pd.DataFrame, curves: pd.DataFrame) -> pd.DataFrame:
     """runs.csv: per counted run its identity, final metrics, steps to each threshold (empty where never reached),
-    the curve columns and its numeric domain."""
-    keep = [c for c in every.columns if c.startswith(("tags.method", "tags.seed", "tags.config_hash", "metrics.final/",
-                                                      "metrics.time_to_success/", "run_id", "start_time", "end_time"))
-            or c == "params.guidance.t_guide"]
+    the curve columns and its numeric domain. Columns in a fixed order (identity first, then the metrics by name):
+    MLflow returns them in an order that varies between builds of the same store, which made rebuilds diff."""
+    identity = ["run_id", "start_time", "end_time", "tags.method", "tags.seed", "tags.config_hash",
+                "params.guidance.t_guide"]
+    metrics = sorted(c for c in every.columns if c.startswith(("metrics.final/", "metrics.time_to_success/")))
+    keep = [c for c in identity if c in every.columns] + metrics
     table = every[keep].assign(numeric_domain=run_domains(every))
     for thr in THRESHOLDS:
         col = f"metrics.time_to_success/{thr:g}"
