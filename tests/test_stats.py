@@ -1,5 +1,7 @@
 """analysis.stats: rliable's IQM and probability of improvement, paired differences, censored steps."""
 
+import warnings
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -27,6 +29,15 @@ def test_iqm_drops_the_outer_quartiles_and_its_interval_is_reproducible():
     before = np.random.get_state()[1].copy()  # noqa: NPY002
     assert stats.iqm_interval(x, reps=2000) == (point, lo, hi)  # seeded: a function of the data alone
     assert (np.random.get_state()[1] == before).all()  # noqa: NPY002  and the caller's global stream is left where it was
+
+
+def test_intervals_raise_no_deprecation_of_arch():
+    """arch 7 deprecates the random_state rliable forwards (a FutureWarning on every interval); none is passed."""
+    x, y = np.array([0.6, 0.7, 0.8, 0.9]), np.array([0.5, 0.7, 0.65, 0.95])
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", FutureWarning)
+        assert stats.iqm_interval(x, reps=200)[0] == pytest.approx(0.75)
+        assert stats.probability_of_improvement(x, y, reps=200)[0] == pytest.approx(9.5 / 16)
 
 
 def test_probability_of_improvement_is_mann_whitney_with_ties_half():

@@ -61,7 +61,8 @@ def _seeded_numpy_global(seed: int) -> Iterator[None]:
     """rliable 1.2.0's stratified bootstraps draw their indices from numpy's *global* generator
     (``np.random.choice`` in ``update_indices``), ignoring the ``random_state`` they are given (measured: four
     calls with ``RandomState(0)`` gave two different intervals). Seed it for the call and restore it after,
-    so the intervals are a function of the data alone and no caller's random stream moves."""
+    so the intervals are a function of the data alone and no caller's random stream moves. No ``random_state`` is
+    passed: it changes nothing, and arch 7 deprecates it with a FutureWarning on every call."""
     state = np.random.get_state()  # noqa: NPY002  (the global stream rliable draws from, see above)
     np.random.seed(seed)  # noqa: NPY002
     try:
@@ -76,8 +77,7 @@ def iqm_interval(x: np.ndarray, reps: int = BOOTSTRAP_REPS, seed: int = BOOTSTRA
 
     with _seeded_numpy_global(seed):
         point, interval = library.get_interval_estimates(
-            {"x": _matrix(x)}, lambda s: np.array([metrics.aggregate_iqm(s)]), reps=reps,
-            random_state=np.random.RandomState(seed))
+            {"x": _matrix(x)}, lambda s: np.array([metrics.aggregate_iqm(s)]), reps=reps)
     return float(point["x"][0]), float(interval["x"][0, 0]), float(interval["x"][1, 0])
 
 
@@ -89,7 +89,7 @@ def probability_of_improvement(x: np.ndarray, y: np.ndarray, reps: int = BOOTSTR
     with _seeded_numpy_global(seed):
         point, interval = library.get_interval_estimates(
             {"xy": (_matrix(x), _matrix(y))}, lambda a, b: np.array([metrics.probability_of_improvement(a, b)]),
-            reps=reps, random_state=np.random.RandomState(seed))
+            reps=reps)
     return float(point["xy"][0]), float(interval["xy"][0, 0]), float(interval["xy"][1, 0])
 
 
