@@ -200,12 +200,16 @@ def test_ablation_table_by_hand(fixture_store, tmp_path):
     t = ablation_table(runs, success_curves(fixture_store, runs)).set_index("method")
     assert t.loc["heuristic_sac_shaping", "success_pct"] == pytest.approx(75.0)
     assert t.loc["heuristic_sac_shaping", "steps_to_0.7"] == pytest.approx(1000.0)
+    # 0.5, 0.75, 0.75 first reaches 0.7 at 1,000 but never holds it: (0.5 + 0.75 + 0.75) / 3 < 0.7
+    assert math.isnan(t.loc["heuristic_sac_shaping", "sustained_steps_to_0.7"])
+    assert t.loc["heuristic_sac_shaping", "sustained_reached"] == 0 and t.loc["sac_shaping", "sustained_reached"] == 0
     assert t.loc["llm_sac_shaping", "proposer"] == "LLM (embedded/gemma-3-270m)"
     assert t.loc["llm_sac_shaping", "llm_actions"] == pytest.approx(100.0)
     assert t.loc["random_sac_shaping", "seeds"] == 0  # not run: shown, not invented
     md = to_markdown(t.reset_index())
     assert "| sac_shaping | none | push-first | 2 | 65.0 ± 63.5 |" in md
-    assert all(line.count("|") == 9 for line in md.splitlines())
+    assert "| heuristic_sac_shaping | geometric heuristic | push-first | 1 | 75.0 | 2.80 | 1000 (1/1) | – | 100 |" in md
+    assert all(line.count("|") == 10 for line in md.splitlines())
     assert write_ablation(t.reset_index(), tmp_path)["tex"].exists()
 
 
@@ -362,12 +366,12 @@ def test_table_from_runs_csv_files_equals_the_table_from_their_store(store, tmp_
         runs_from_csv([tmp_path / "bad.csv"])
 
 
-def test_fig3_draws_the_gate_from_its_fork_and_the_heuristic_policy_as_a_line(monkeypatch, tmp_path):
+def test_fig3_draws_the_gate_from_its_fork_and_the_reference_policies_as_lines(monkeypatch, tmp_path):
     from prompted_explore.analysis import curves as curves_mod
 
     rows = [{"run_id": f"{m}{s}", "method": m, "seed": s, "t_guide": 5000, "step": step, "value": v}
             for m in ("llm_sac_shaping", "llm_sac_ppo_gate") for s in (0, 1)
-            for step, v in ((1000, 0.5), (20000, 0.8), (21000, 0.8), (30000, 0.85))]
+            for step, v in ((1000, 0.4), (20000, 0.8), (21000, 0.8), (30000, 0.85))]
     drawn = {}
 
     def keep(fig, out, stem):
@@ -377,11 +381,16 @@ def test_fig3_draws_the_gate_from_its_fork_and_the_heuristic_policy_as_a_line(mo
 
     monkeypatch.setattr(curves_mod, "_save", keep)
     curves_mod.plot_time_to_success(pd.DataFrame(rows), tmp_path, starts={"llm_sac_ppo_gate": 21000},
-                                    references={"heuristic policy (no learning)": 0.877})
+                                    references={"heuristic policy (no learning)": 0.877,
+                                                "random valid primitive (no learning)": 0.183})
     gate = next(k for k in drawn if k.startswith("LLM+SAC + PPO gate"))
     assert "from its fork at 21,000" in gate and drawn[gate][0] == 21000
-    assert drawn[next(k for k in drawn if k.startswith("LLM+SAC + reward"))][0] == 1000
+    llm = next(k for k in drawn if k.startswith("LLM+SAC + reward"))
+    assert drawn[llm][0] == 1000
+    # the legend's steps are the sustained crossing (0.8, 0.8, 0.85 from 20,000), not the first evaluation at 0.7
+    assert "sustained 0.7: 20,000 ± 0 steps (2/2 runs)" in llm
     assert drawn["heuristic policy (no learning): 0.877"][1] == [0.877, 0.877]
+    assert drawn["random valid primitive (no learning): 0.183"][1] == [0.183, 0.183]
 
 
 def test_reference_rows_join_table_one(tmp_path):
@@ -401,6 +410,9 @@ def test_reference_rows_join_table_one(tmp_path):
     assert reproduce.references_for("auto", {"budget": "quick", "seeds": [0]}, []) is None
     assert reproduce.references_for("none", paper, []) is None
     assert len(reproduce.references_for(str(tmp_path / "ref.csv"), paper, [])) == 3
+    assert reproduce._reference_lines(refs) == {"heuristic policy (no learning)": pytest.approx(0.85),
+                                                "random valid primitive (no learning)": pytest.approx(0.2)}
+    assert reproduce._reference_lines(None) == {}
 
 
 def test_the_gate_forks_where_its_low_level_phase_ends():

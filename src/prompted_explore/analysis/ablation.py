@@ -10,7 +10,7 @@ from pathlib import Path
 
 import pandas as pd
 
-from prompted_explore.analysis.curves import steps_to_threshold
+from prompted_explore.analysis.curves import steps_to_threshold, sustained_steps_to_threshold
 from prompted_explore.analysis.table import _pm, mean_ci, write_formats
 
 # method -> (proposer, shaping) as the rows read
@@ -28,6 +28,7 @@ ABLATION = {
 def ablation_table(runs: pd.DataFrame, curves: pd.DataFrame, threshold: float = 0.7,
                    methods: dict = ABLATION) -> pd.DataFrame:
     reach = steps_to_threshold(curves, threshold).set_index("run_id") if len(curves) else None
+    held = sustained_steps_to_threshold(curves, threshold).set_index("run_id") if len(curves) else None
     rows = []
     for method, (proposer, shaping) in methods.items():
         g = runs[runs["tags.method"] == method] if len(runs) else runs
@@ -39,24 +40,34 @@ def ablation_table(runs: pd.DataFrame, curves: pd.DataFrame, threshold: float = 
             model = f" ({', '.join(sorted(set(g['params.proposer.model'].dropna())))})"
         steps = reach.reindex(g["run_id"])["steps"].dropna() if reach is not None and len(g) else pd.Series(dtype=float)
         tm, th, _ = mean_ci(steps.tolist())
+        kept = held.reindex(g["run_id"])["steps"].dropna() if held is not None and len(g) else pd.Series(dtype=float)
+        km, kh, _ = mean_ci(kept.tolist())
         rows.append({"method": method, "proposer": proposer + model, "shaping": shaping, "seeds": n,
                      "success_pct": s, "success_ci95": sh, "avg_steps": a, "avg_steps_ci95": ah,
                      f"steps_to_{threshold:g}": tm, f"steps_to_{threshold:g}_ci95": th, "reached": int(len(steps)),
-                     "llm_actions": llm})
+                     f"sustained_steps_to_{threshold:g}": km, f"sustained_steps_to_{threshold:g}_ci95": kh,
+                     "sustained_reached": int(len(kept)), "llm_actions": llm})
     return pd.DataFrame(rows)
 
 
+def _steps(r: pd.Series, key: str, reached: str, n: int) -> str:
+    return "–" if math.isnan(r[key]) else f"{_pm(r[key], r[key + '_ci95'], 0)} ({int(r[reached])}/{n})"
+
+
 def to_markdown(t: pd.DataFrame, threshold: float = 0.7) -> str:
+    """The first crossing (one evaluation at the threshold) beside the sustained one (three evaluations averaging it,
+    which one lucky 30-episode evaluation cannot set): the comparisons use the sustained one."""
     key = f"steps_to_{threshold:g}"
-    lines = [f"| method | proposer | shaping | seeds | success % (mean ± 95 % CI) | avg steps | steps to {threshold:g} "
-             "(runs reaching it) | proposals executed |", "|---|---|---|---|---|---|---|---|"]
+    lines = [f"| method | proposer | shaping | seeds | success % (mean ± 95 % CI) | avg steps | steps to {threshold:g}, "
+             f"first evaluation (runs reaching it) | sustained steps to {threshold:g} (runs holding it) | "
+             "proposals executed |", "|---|---|---|---|---|---|---|---|---|"]
     for _, r in t.iterrows():
         n = int(r["seeds"])
-        to = "–" if math.isnan(r[key]) else f"{_pm(r[key], r[key + '_ci95'], 0)} ({int(r['reached'])}/{n})"
         llm = "–" if math.isnan(r["llm_actions"]) else f"{r['llm_actions']:.0f}"
         lines.append(f"| {r['method']} | {r['proposer']} | {r['shaping']} | {n} | "
                      f"{_pm(r['success_pct'], r['success_ci95'])} | {_pm(r['avg_steps'], r['avg_steps_ci95'], 2)} | "
-                     f"{to} | {llm} |")
+                     f"{_steps(r, key, 'reached', n)} | {_steps(r, 'sustained_' + key, 'sustained_reached', n)} | "
+                     f"{llm} |")
     return "\n".join(lines)
 
 

@@ -102,19 +102,20 @@ def _reach_label(per_run: pd.DataFrame) -> str:
 def plot_time_to_success(curves: pd.DataFrame, out: Path, threshold: float = 0.7,
                          methods: dict = TABLE_I, title: str | None = None, starts: dict[str, float] | None = None,
                          references: dict[str, float] | None = None, stem: str = "time_to_success") -> dict[str, Path]:
-    """Fig. 3: success against training steps per method, mean with a 95 % band, the threshold line,
-    and steps-to-threshold (mean over the runs that reached it) in the legend and as a marker.
+    """Fig. 3: success against training steps per method, mean with a 95 % band, the threshold line, the
+    sustained steps-to-threshold per run (three evaluations averaging it: one lucky 30-episode evaluation cannot set
+    it; mean over the runs that hold it) in the legend, and a marker where the *mean curve* first reaches it.
 
     ``starts``: a method drawn only from that step (the PPO gate from its fork: before it, its run *is* the
     LLM row's SAC phase, and drawing it there hides that row). ``references``: label -> success rate of a
-    policy that does not learn (the heuristic policy), drawn as a horizontal line."""
+    policy that does not learn (the heuristic and random policies), each drawn as a horizontal line."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     summary = curve_summary(curves)
-    reach = steps_to_threshold(curves, threshold)
+    reach = sustained_steps_to_threshold(curves, threshold)
     fig, ax = plt.subplots(figsize=(6.4, 4.0))
     crossings = 0  # threshold labels drawn so far: each next one sits lower, so neighbours do not overprint
     for method, label in methods.items():
@@ -127,7 +128,7 @@ def plot_time_to_success(curves: pd.DataFrame, out: Path, threshold: float = 0.7
         per_run = reach[reach["method"] == method]
         fork = "" if start is None else f", from its fork at {start:,.0f}"
         line, = ax.plot(s["step"], s["mean"], marker="o", ms=3,
-                        label=f"{label} (n={n}{fork}); to {threshold:g}: {_reach_label(per_run)}")
+                        label=f"{label} (n={n}{fork}); sustained {threshold:g}: {_reach_label(per_run)}")
         band = s["ci95"].fillna(0.0)
         ax.fill_between(s["step"], (s["mean"] - band).clip(0, 1), (s["mean"] + band).clip(0, 1),
                         color=line.get_color(), alpha=0.2, lw=0)
@@ -138,8 +139,8 @@ def plot_time_to_success(curves: pd.DataFrame, out: Path, threshold: float = 0.7
             ax.annotate(f"{x:,.0f}", (x, threshold), textcoords="offset points", xytext=(3, -12 - 10 * crossings),
                         color=line.get_color(), fontsize=8)
             crossings += 1
-    for label, value in (references or {}).items():
-        ax.axhline(value, color="black", ls="-.", lw=1, label=f"{label}: {value:.3f}")
+    for (label, value), style in zip((references or {}).items(), ("-.", (0, (1, 3)), "--"), strict=False):
+        ax.axhline(value, color="black", ls=style, lw=1, label=f"{label}: {value:.3f}")
     ax.axhline(threshold, color="grey", ls="--", lw=1)
     ax.set_xlabel("training env steps")
     ax.set_ylabel("eval success rate (deterministic, LLM off)")

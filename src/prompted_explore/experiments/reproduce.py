@@ -160,12 +160,16 @@ def launch(missing: list[Job], profile: dict, extra: list[str], tracking_uri: st
         subprocess.run(cmd, cwd=ROOT, check=True)
 
 
-def _heuristic_line(references: pd.DataFrame | None) -> dict[str, float]:
-    """The heuristic policy's mean final success, for Fig. 3's horizontal line (empty without references)."""
-    if references is None:
+def _reference_lines(references: pd.DataFrame | None) -> dict[str, float]:
+    """The policies that do not learn (heuristic, random): label -> mean final success, Fig. 3's horizontal lines."""
+    if references is None or "tags.method" not in references:
         return {}
-    h = references[references["tags.method"] == "heuristic_policy"]
-    return {REFERENCE_POLICIES["heuristic_policy"]: float(h["metrics.final/success_rate"].mean())} if len(h) else {}
+    lines = {}
+    for method, label in REFERENCE_POLICIES.items():
+        rows = references[references["tags.method"] == method]
+        if len(rows):
+            lines[label] = float(rows["metrics.final/success_rate"].mean())
+    return lines
 
 
 def gate_fork_steps(runs: pd.DataFrame) -> dict[str, float]:
@@ -206,7 +210,7 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
         tab_curves = curves[curves["run_id"].isin(part("table")["run_id"])]
         written["time_to_success"] = plot_time_to_success(tab_curves, out, title=f"Time to success ({title})",
                                                           starts=gate_fork_steps(part("table")),
-                                                          references=_heuristic_line(references))
+                                                          references=_reference_lines(references))
         sections += ["## Table I", "", to_markdown(t), "", "![time to success](time_to_success.png)", ""]
     if "ablation" in jobs:
         from prompted_explore.analysis.ablation import to_markdown as ablation_md
@@ -219,7 +223,7 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
         abl_curves = curves[curves["run_id"].isin(part("ablation")["run_id"])]
         written["time_to_success_guides"] = plot_time_to_success(
             abl_curves, out, methods=guides, title=f"Which guide? ({title})", stem="time_to_success_guides",
-            references=_heuristic_line(references))
+            references=_reference_lines(references))
         sections += ["## Proposer and shaping ablation", "", ablation_md(a), "",
                      "![which guide](time_to_success_guides.png)", ""]
     if "window" in jobs:
