@@ -213,6 +213,16 @@ def test_ablation_table_by_hand(fixture_store, tmp_path):
     assert write_ablation(t.reset_index(), tmp_path)["tex"].exists()
 
 
+def test_grasp_bias_counts_one_run_per_seed_with_the_window_part(fixture_store):
+    from prompted_explore.analysis.grasp_bias import grasp_bias_table
+    from prompted_explore.experiments.reproduce import grasp_bias_at_default_window
+
+    runs = load_runs(fixture_store)  # llm_sac_shaping: 3 runs at the default window + 2 of the window sweep
+    assert grasp_bias_table(runs).set_index("method").loc["llm_sac_shaping", "seeds"] == 5
+    g = grasp_bias_at_default_window(runs).set_index("method")
+    assert g.loc["llm_sac_shaping", "seeds"] == 3 and g.loc["sac_shaping", "seeds"] == 2
+
+
 def test_reproduce_runs_only_what_is_missing(tmp_path, monkeypatch):
     from prompted_explore.experiments import reproduce
 

@@ -235,7 +235,7 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
         sections += ["## Guidance window", "", window_markdown(w), "",
                      "![guidance window](guidance_window.png)", "", tests, ""]
     if len(every):  # the grasp-bias diagnosis over every method present (sparse rows come with the ablation)
-        g = grasp_bias_table(every)
+        g = grasp_bias_at_default_window(every)
         written["grasp_bias"] = write_grasp_bias(g, out)
         sections += ["## Grasp bias: push share and success per occlusion level (final evaluation)", "",
                      grasp_bias_md(g), "", "## Seed spread (the paper's lower-variance claim)", "",
@@ -259,6 +259,12 @@ def runs_table(every: pd.DataFrame, curves: pd.DataFrame) -> pd.DataFrame:
         if col not in table:
             table[col] = float("nan")
     return table.merge(curve_columns(curves), on="run_id", how="left")
+
+
+def grasp_bias_at_default_window(every: pd.DataFrame) -> pd.DataFrame:
+    """The grasp-bias table over the runs at their budget's window: one run per seed (with the window part built
+    too, pooling every T_guide of a method would mix five configurations into one row)."""
+    return grasp_bias_table(at_default_window(every))
 
 
 def write_seed_spread(every: pd.DataFrame, out: Path) -> str:
