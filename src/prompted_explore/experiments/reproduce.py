@@ -228,8 +228,8 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
                      "![which guide](time_to_success_guides.png)", ""]
     if "window" in jobs:
         w = window_summary(part("window"), curves, guides=tuple(jobs_guides(jobs["window"])))
-        w.to_csv(out / "window.csv", index=False)
-        (out / "window.md").write_text(window_markdown(w) + "\n")
+        w.to_csv(out / "guidance_window.csv", index=False)
+        (out / "guidance_window.md").write_text(window_markdown(w) + "\n")
         written["window"] = plot_guidance_window(w, out, title=f"Guidance window ({title}; T_guide = 0: no guide)")
         tests = write_window_tests(runs_table(part("window"), curves), jobs["window"], out)
         sections += ["## Guidance window", "", window_markdown(w), "",
