@@ -94,7 +94,7 @@ PROFILE ?= paper
 # paper: Table I's 15 runs (add PARTS="table ablation window" for the 50 runs of every part); quick: every part
 PARTS ?= $(if $(filter quick,$(PROFILE)),table ablation window,table)
 reproduce-table: $(STAMP) ## run the missing runs (PROFILE=paper|quick, PARTS=table ablation window, TRACKING_URI=..., ARGS="--build-only --out DIR"), then Table I, Fig. 3 and the parts' results into experiments/results/$(PROFILE)
-	$(PY) -m prompted_explore.experiments.reproduce --profile $(PROFILE) --parts $(PARTS) --tracking-uri '$(TRACKING_URI)' $(ARGS)
+	$(PY) -m prompted_explore.campaign.reproduce --profile $(PROFILE) --parts $(PARTS) --tracking-uri '$(TRACKING_URI)' $(ARGS)
 
 table: $(STAMP) ## Table I (mean, 95 % CI, seeds, paper figures) from TRACKING_URI (default: the SQLite store) into outputs/results
 	$(PY) -m prompted_explore.analysis.table --tracking-uri '$(TRACKING_URI)' --out outputs/results

@@ -145,7 +145,7 @@ def test_curves_and_steps_to_threshold_by_hand(fixture_store, tmp_path):
 def test_sustained_steps_to_threshold_and_area_by_hand():
     """A single lucky evaluation does not set the sustained crossing; the area is the mean success."""
     from prompted_explore.analysis.curves import area_under_curve, sustained_steps_to_threshold
-    from prompted_explore.experiments.reproduce import curve_columns
+    from prompted_explore.campaign.reproduce import curve_columns
 
     rows = [("lucky", s, v) for s, v in [(0, 0.0), (1000, 0.8), (2000, 0.5), (3000, 0.7), (4000, 0.7), (5000, 0.8)]]
     rows += [("never", s, v) for s, v in [(0, 0.0), (1000, 0.9), (2000, 0.4), (3000, 0.6)]]
@@ -215,7 +215,7 @@ def test_ablation_table_by_hand(fixture_store, tmp_path):
 
 def test_grasp_bias_counts_one_run_per_seed_with_the_window_part(fixture_store):
     from prompted_explore.analysis.grasp_bias import grasp_bias_table
-    from prompted_explore.experiments.reproduce import grasp_bias_at_default_window
+    from prompted_explore.campaign.reproduce import grasp_bias_at_default_window
 
     runs = load_runs(fixture_store)  # llm_sac_shaping: 3 runs at the default window + 2 of the window sweep
     assert grasp_bias_table(runs).set_index("method").loc["llm_sac_shaping", "seeds"] == 5
@@ -224,7 +224,7 @@ def test_grasp_bias_counts_one_run_per_seed_with_the_window_part(fixture_store):
 
 
 def test_reproduce_runs_only_what_is_missing(tmp_path, monkeypatch):
-    from prompted_explore.experiments import reproduce
+    from prompted_explore.campaign import reproduce
 
     monkeypatch.setitem(reproduce.PROFILES, "tiny", {"budget": "quick", "seeds": [0], "t_guide": [], "guides": [],
                                                      "methods": ["sac_shaping"]})
@@ -257,7 +257,7 @@ def test_reproduce_runs_only_what_is_missing(tmp_path, monkeypatch):
 
 
 def test_reproduce_plans_every_part():
-    from prompted_explore.experiments.reproduce import PROFILES, planned_jobs
+    from prompted_explore.campaign.reproduce import PROFILES, planned_jobs
 
     jobs = planned_jobs(PROFILES["paper"], ["table", "ablation", "window"])
     assert len(jobs["table"]) == 15 and len(jobs["ablation"]) == 35  # 7 methods: geometry_sac_shaping too
@@ -272,7 +272,7 @@ def test_the_grids_are_the_sweep_files():
     """reproduce plans from conf/sweep/ (experiments.grids): Table I's methods are the table's rows, the window
     study's seeds are Table I's, and its windows are the sweep file's without 0 and the default."""
     from prompted_explore.analysis.table import TABLE_I
-    from prompted_explore.experiments.grids import paper_seeds, sweep_params, table_methods, window_t_guides
+    from prompted_explore.campaign.grids import paper_seeds, sweep_params, table_methods, window_t_guides
 
     assert set(table_methods()) == set(TABLE_I)
     window = sweep_params("t_guide_seeds")
@@ -282,7 +282,7 @@ def test_the_grids_are_the_sweep_files():
 
 
 def test_the_gate_is_launched_after_the_run_whose_llm_answers_it_reuses(monkeypatch):
-    from prompted_explore.experiments import reproduce
+    from prompted_explore.campaign import reproduce
 
     assert reproduce.launch_order(["llm_sac_ppo_gate", "sac_shaping"]) == ["llm_sac_ppo_gate", "sac_shaping"]
     commands = []
@@ -405,7 +405,7 @@ def test_fig3_draws_the_gate_from_its_fork_and_the_reference_policies_as_lines(m
 
 def test_reference_rows_join_table_one(tmp_path):
     from prompted_explore.analysis.table import REFERENCE_POLICIES, TABLE_I, reference_runs
-    from prompted_explore.experiments import reproduce
+    from prompted_explore.campaign import reproduce
 
     pd.DataFrame({"policy": ["heuristic"] * 3 + ["random"], "seed": [0, 1, 7, 0], "episodes": 236,
                   "final/success_rate": [0.8, 0.9, 0.1, 0.2], "final/avg_steps": [1.5, 1.7, 1.0, 5.0]}
@@ -426,7 +426,7 @@ def test_reference_rows_join_table_one(tmp_path):
 
 
 def test_the_gate_forks_where_its_low_level_phase_ends():
-    from prompted_explore.experiments.reproduce import gate_fork_steps
+    from prompted_explore.campaign.reproduce import gate_fork_steps
 
     runs = pd.DataFrame({"tags.method": ["llm_sac_ppo_gate", "sac_shaping"], "params.gate.low_level_fraction": ["0.7", None],
                          "params.budget.total_steps": ["30000", "30000"]})
@@ -440,7 +440,7 @@ def test_an_embedded_llm_run_of_another_llama_build_is_neither_done_nor_shown(tm
     tables; runs that never asked the embedded model count whatever their build; --llm-build any counts all."""
     import mlflow
 
-    from prompted_explore.experiments import llm_build, reproduce
+    from prompted_explore.campaign import llm_build, reproduce
 
     uri = f"sqlite:///{tmp_path}/mlflow.db"
     mlflow.set_tracking_uri(uri)
@@ -481,7 +481,7 @@ def test_a_run_of_another_numeric_domain_counts_by_default_is_reported_and_left_
     others are relaunched; reproduce writes the domain into runs.csv and summary.md."""
     import mlflow
 
-    from prompted_explore.experiments import numeric_domain, reproduce
+    from prompted_explore.campaign import numeric_domain, reproduce
 
     uri = f"sqlite:///{tmp_path}/mlflow.db"
     mlflow.set_tracking_uri(uri)
@@ -536,7 +536,7 @@ def test_runs_table_columns_do_not_depend_on_the_stores_column_order():
     varied between two builds of one store, so a rebuild that changed no number still rewrote every line)."""
     import pandas as pd
 
-    from prompted_explore.experiments import reproduce
+    from prompted_explore.campaign import reproduce
 
     every = pd.DataFrame({"metrics.final/success_rate": [0.5], "tags.seed": ["0"], "run_id": ["a"],
                           "metrics.final/avg_steps": [2.0], "tags.method": ["sac_shaping"], "tags.config_hash": ["h"],

@@ -95,7 +95,7 @@ def test_a_sweep_logged_to_a_tracking_server_sends_its_metrics_and_artifacts_thr
 
 def test_the_table_builder_and_reproduce_read_the_tracking_server(served, tmp_path, capsys):
     from prompted_explore.analysis import table
-    from prompted_explore.experiments import reproduce
+    from prompted_explore.campaign import reproduce
 
     finals = [100 * c.data.metrics["final/success_rate"] for c in served["children"]]
     runs = table.load_runs(served["uri"])

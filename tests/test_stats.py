@@ -150,7 +150,7 @@ def _window_runs(success: dict[int, list[float]], sustained: dict[int, list[floa
 
 
 def test_the_window_claim_is_answered_by_its_stated_rule():
-    from prompted_explore.analysis import window_test
+    from prompted_explore.analysis import window_claims
 
     noise = [0.01, -0.02, 0.015, -0.005, 0.0]
     default = [0.86 + n for n in noise]
@@ -159,7 +159,7 @@ def test_the_window_claim_is_answered_by_its_stated_rule():
     sustained = {0: [20_000.0, 25_000, float("nan"), 18_000, 30_000], 1000: [6_000.0, 7_500, 5_000, 8_000, 6_500],
                  5000: [4_000.0, 4_500, 3_500, 4_000, 3_750], 20000: [10_000.0, 11_000, 9_500, 12_000, 10_500]}
     runs = _window_runs(success, sustained)
-    df, answers = window_test.window_tests(runs, ["heuristic_sac_shaping"], reps=500)
+    df, answers = window_claims.window_tests(runs, ["heuristic_sac_shaping"], reps=500)
     assert answers == {"heuristic_sac_shaping": "yes"}  # shorter: less success and later; longer: later
     tested = df[df["p_holm"].notna()]
     assert len(tested) == 4 and set(tested["b"]) == {"heuristic_sac_shaping@T1000", "heuristic_sac_shaping@T20000"}
@@ -167,24 +167,24 @@ def test_the_window_claim_is_answered_by_its_stated_rule():
     long_success = df[(df["b"] == "heuristic_sac_shaping@T20000") & (df["metric"] == "final success")]
     assert long_success["verdict"].item() == "not confirmed"  # the long window did not lose final success
     # the same runs without the long window: one side cannot be tested
-    _, answers = window_test.window_tests(runs[runs["params.guidance.t_guide"] != 20000], ["heuristic_sac_shaping"],
+    _, answers = window_claims.window_tests(runs[runs["params.guidance.t_guide"] != 20000], ["heuristic_sac_shaping"],
                                           reps=500)
     assert answers == {"heuristic_sac_shaping": "not tested (long window missing)"}
     # a long window no worse than the default on both metrics: only the short side holds
     runs.loc[runs["params.guidance.t_guide"] == 20000, "curve/sustained_steps_to/0.7"] = sustained[5000]
-    _, answers = window_test.window_tests(runs, ["heuristic_sac_shaping"], reps=500)
+    _, answers = window_claims.window_tests(runs, ["heuristic_sac_shaping"], reps=500)
     assert answers == {"heuristic_sac_shaping": "partly (short)"}
     one_seed = runs[(runs["params.guidance.t_guide"] != 1000) | (runs["tags.seed"] == 0)]
-    df, answers = window_test.window_tests(one_seed, ["heuristic_sac_shaping"], reps=500)
+    df, answers = window_claims.window_tests(one_seed, ["heuristic_sac_shaping"], reps=500)
     assert answers == {"heuristic_sac_shaping": "not tested (short window missing)"}  # one seed is no pair
     assert "heuristic_sac_shaping@T1000" not in set(df["b"])
-    md = window_test.tests_markdown(df, answers)
+    md = window_claims.tests_markdown(df, answers)
     assert "**heuristic_sac_shaping: not tested (short window missing)**" in md and "| heuristic_sac_shaping@T5000 |" in md
     # a sweep planning more seeds than the runs have: the same answer, marked interim until every seed is in
-    _, answers = window_test.window_tests(runs, ["heuristic_sac_shaping"], reps=500, planned={"heuristic_sac_shaping": 5})
+    _, answers = window_claims.window_tests(runs, ["heuristic_sac_shaping"], reps=500, planned={"heuristic_sac_shaping": 5})
     assert answers == {"heuristic_sac_shaping": "partly (short)"}
     two = runs[runs["tags.seed"] < 2]
-    _, answers = window_test.window_tests(two, ["heuristic_sac_shaping"], reps=500, planned={"heuristic_sac_shaping": 5})
+    _, answers = window_claims.window_tests(two, ["heuristic_sac_shaping"], reps=500, planned={"heuristic_sac_shaping": 5})
     assert answers["heuristic_sac_shaping"].endswith("(interim: 2 of 5 planned seeds)")
 
 

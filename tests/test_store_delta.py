@@ -8,7 +8,7 @@ import sqlite3
 
 import pytest
 
-from prompted_explore.experiments.store_delta import apply_delta, build, differences, make_delta
+from prompted_explore.campaign.store_delta import apply_delta, build, differences, make_delta
 
 SCHEMA = """
 CREATE TABLE runs (run_uuid TEXT PRIMARY KEY, status TEXT, end_time INTEGER);

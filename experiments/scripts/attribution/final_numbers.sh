@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Build the attribution folder from the pinned store and print every number the README needs.
 cd /work/main
-.venv/bin/python -m prompted_explore.experiments.reproduce --profile paper --parts table ablation \
+.venv/bin/python -m prompted_explore.campaign.reproduce --profile paper --parts table ablation \
   --tracking-uri sqlite:////work/pin17/mlflow.db --build-only --out experiments/results/attribution 2>&1 | grep -v Warn > /tmp/attr_summary.txt
 .venv/bin/python -m prompted_explore.analysis.stats --runs-csv experiments/results/attribution/runs.csv --out experiments/results/attribution \
   --pairs llm_sac_shaping:heuristic_sac_shaping llm_sac_shaping:sac_shaping heuristic_sac_shaping:sac_shaping random_sac_shaping:sac_shaping heuristic_sac_shaping:random_sac_shaping 2>&1 | grep -v Warn

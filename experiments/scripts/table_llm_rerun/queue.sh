@@ -9,7 +9,7 @@
 #   git worktree add /work/bench26 633f21c
 #   nohup bash experiments/scripts/table_llm_rerun/queue.sh "llm_sac_ppo_gate:0 llm_sac_shaping:1 llm_sac_ppo_gate:1 llm_sac_shaping:3 llm_sac_ppo_gate:3" > /work/bench26_out/queue1.out 2>&1 &
 #   nohup bash experiments/scripts/table_llm_rerun/queue.sh "llm_sac_shaping:2 llm_sac_ppo_gate:2 llm_sac_shaping:4 llm_sac_ppo_gate:4" > /work/bench26_out/queue2.out 2>&1 &
-# then: python -m prompted_explore.experiments.reproduce --profile paper --parts table ablation --build-only \
+# then: python -m prompted_explore.campaign.reproduce --profile paper --parts table ablation --build-only \
 #   --tracking-uri sqlite:////work/pin17/mlflow.db --out experiments/results/paper_pinned   (counts this build's LLM runs only)
 set -u
 wt=/work/bench26

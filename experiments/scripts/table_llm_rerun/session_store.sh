@@ -5,7 +5,7 @@
 # The store is experiments/results/paper_pinned/mlflow.db.gz (the base, frozen at b041d70, 2026-12-18) plus every
 # file in store_deltas/ in name order; likewise the proposal cache (proposal_cache.sqlite.gz + its deltas; a killed
 # LLM run replays its answers, so only the SAC compute is redone; 25.1: a cold and a warm cache give identical runs).
-# A save writes only the rows this session added (prompted_explore.experiments.store_delta, checked before written):
+# A save writes only the rows this session added (prompted_explore.campaign.store_delta, checked before written):
 # ~0.15 MB a run instead of the whole 42 MB store, whose re-commits made the 2026-12-22 submission too big to land.
 # restore also keeps the store as it was restored ($store.ref) and names the session ($store.session), so every save
 # of the session rewrites one delta file against that reference. Worktrees: the LLM rows and gates at 90bd488 (a gate
@@ -16,7 +16,7 @@ dst=$main/experiments/results/paper_pinned
 deltas=$dst/store_deltas
 store=${STORE:-/work/pin17/mlflow.db}
 cache=${CACHE:-/work/out/proposal_cache.sqlite}
-sd() { PYTHONPATH=$main/src "$main/.venv/bin/python" -m prompted_explore.experiments.store_delta "$@"; }
+sd() { PYTHONPATH=$main/src "$main/.venv/bin/python" -m prompted_explore.campaign.store_delta "$@"; }
 restore_one() {  # restore_one <plain store> <base .gz> <delta prefix>
   if [ -f "$1" ]; then
     [ -f "$1.ref" ] && [ -f "$1.session" ] || { echo "$1 exists without $1.ref / $1.session: move it away first" >&2; exit 1; }

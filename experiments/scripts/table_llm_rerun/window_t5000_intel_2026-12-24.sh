@@ -19,5 +19,5 @@ n = db.execute("UPDATE runs SET status = 'KILLED' WHERE name LIKE 'heuristic_sac
 db.commit()
 print(f"{n} of today's T = 5,000 reruns left out of the copy")
 PY
-$py -m prompted_explore.experiments.reproduce --profile paper --parts window --guides heuristic_sac_shaping \
+$py -m prompted_explore.campaign.reproduce --profile paper --parts window --guides heuristic_sac_shaping \
     --build-only --tracking-uri sqlite:///$copy --out experiments/results/window/t5000_intel

@@ -19,15 +19,16 @@ EVAL_KEY = "eval/success_rate"
 
 
 def success_curves(tracking_uri: str, runs: pd.DataFrame, key: str = EVAL_KEY) -> pd.DataFrame:
-    """One row per (run, eval step): run_id, method, seed, t_guide, step, value."""
-    from mlflow.tracking import MlflowClient
+    """One row per (run, eval step): run_id, method, seed, t_guide, step, value. ``tracking_uri``: a store or
+    run records (``tracking.run_records.source_history``)."""
+    from prompted_explore.tracking.run_records import source_history
 
-    client = MlflowClient(tracking_uri=tracking_uri)
+    history = source_history(tracking_uri)
     rows = []
     for _, r in runs.iterrows():
-        for m in client.get_metric_history(r["run_id"], key):
+        for step, value in history(r["run_id"], key):
             rows.append({"run_id": r["run_id"], "method": r["tags.method"], "seed": r.get("tags.seed"),
-                         "t_guide": _t_guide(r), "step": int(m.step), "value": float(m.value)})
+                         "t_guide": _t_guide(r), "step": step, "value": value})
     cols = ["run_id", "method", "seed", "t_guide", "step", "value"]
     return pd.DataFrame(rows, columns=cols).sort_values(["run_id", "step"]).reset_index(drop=True)
 

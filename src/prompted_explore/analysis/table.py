@@ -71,14 +71,11 @@ def mean_ci(values, confidence: float = 0.95) -> tuple[float, float, int]:
 
 def load_runs(tracking_uri: str, experiment: str = "prompted-explore") -> pd.DataFrame:
     """Finished training runs (sweep parents excluded), one row per run. ``tracking_uri`` is a SQLite
-    file or a tracking server (``http://host:port``), checked to answer before MLflow's long retries."""
-    import mlflow
+    file, a tracking server (``http://host:port``, checked to answer before MLflow's long retries) or run
+    records on disk (a folder of them or a ``records.txt`` manifest: ``tracking.run_records``)."""
+    from prompted_explore.tracking.run_records import source_frame
 
-    from prompted_explore.tracking.mlflow_store import check_reachable
-
-    check_reachable(tracking_uri)
-    mlflow.set_tracking_uri(tracking_uri)
-    df = mlflow.search_runs(experiment_names=[experiment], filter_string="attributes.status = 'FINISHED'")
+    df = source_frame(tracking_uri, experiment)
     if df.empty:
         return df
     if "tags.sweep" in df:

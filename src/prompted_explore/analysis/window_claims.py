@@ -96,6 +96,6 @@ def tests_markdown(df: pd.DataFrame, answers: dict[str, str]) -> str:
     """The answers, then the comparison table (A = T 5,000 throughout)."""
     from prompted_explore.analysis.stats import to_markdown
 
-    lines = ["The paper's window claim, per guide (rule: `analysis/window_test.py`): "
+    lines = ["The paper's window claim, per guide (rule: `analysis/window_claims.py`): "
              + "; ".join(f"**{g}: {a}**" for g, a in answers.items()), ""]
     return "\n".join(lines + ([to_markdown(df)] if not df.empty else ["No window has two seeds in common with T = 5,000."]))

@@ -1,7 +1,7 @@
 """``make reproduce-table``: run the runs that are missing, then build Table I, the figures and the
 ablation table from MLflow.
 
-    python -m prompted_explore.experiments.reproduce --profile paper|quick [--seeds 0 1] [--parts table ablation window]
+    python -m prompted_explore.campaign.reproduce --profile paper|quick [--seeds 0 1] [--parts table ablation window]
                                    [--guides llm_sac_shaping ...] [--dry-run | --build-only] [--out DIR] [extra Hydra overrides]
 
 Parts: ``table`` (the Table I methods of conf/sweep/method_seeds.yaml), ``ablation`` (heuristic / random
@@ -55,15 +55,15 @@ from prompted_explore.analysis.table import (
     to_markdown,
     write_table,
 )
-from prompted_explore.analysis.window_test import tests_markdown, window_tests
+from prompted_explore.analysis.window_claims import tests_markdown, window_tests
 from prompted_explore.core.project import ROOT
 from prompted_explore.core.run_environment import write_meta
-from prompted_explore.experiments.grids import WINDOW_GUIDES, paper_seeds, table_methods, window_t_guides
-from prompted_explore.experiments.llm_build import CHOICES as LLM_BUILDS
-from prompted_explore.experiments.llm_build import counted_runs
-from prompted_explore.experiments.numeric_domain import CHOICES as NUMERIC_DOMAINS
-from prompted_explore.experiments.numeric_domain import counted_runs as counted_in_domain
-from prompted_explore.experiments.numeric_domain import domain_counts, domains_markdown, run_domains
+from prompted_explore.campaign.grids import WINDOW_GUIDES, paper_seeds, table_methods, window_t_guides
+from prompted_explore.campaign.llm_build import CHOICES as LLM_BUILDS
+from prompted_explore.campaign.llm_build import counted_runs
+from prompted_explore.campaign.numeric_domain import CHOICES as NUMERIC_DOMAINS
+from prompted_explore.campaign.numeric_domain import counted_runs as counted_in_domain
+from prompted_explore.campaign.numeric_domain import domain_counts, domains_markdown, run_domains
 from prompted_explore.run.config_compose import compose_train
 from prompted_explore.tracking.mlflow_store import configured_tracking_uri, masked_uri
 
@@ -277,7 +277,7 @@ def write_seed_spread(every: pd.DataFrame, out: Path) -> str:
 
 
 def write_window_tests(runs: pd.DataFrame, window_jobs: list[Job], out: Path) -> str:
-    """window_tests.{md,csv}: the paper's window claim tested per guide (analysis.window_test), an answer from
+    """window_tests.{md,csv}: the paper's window claim tested per guide (analysis.window_claims), an answer from
     fewer seeds than the part plans marked interim; returns the md."""
     planned = {g: len({s for m, s, extra in window_jobs if m == g and extra}) for g in jobs_guides(window_jobs)}
     df, answers = window_tests(runs, list(planned), planned=planned)
@@ -322,6 +322,9 @@ def main(argv=None) -> int:
     ap.add_argument("--tracking-uri", default=configured_tracking_uri(),
                     help="a SQLite store or a tracking server, http://host:port (default: logger.tracking_uri of "
                          "conf/logger/mlflow.yaml)")
+    ap.add_argument("--records", type=Path, default=None,
+                    help="build from committed run records instead of a store (a records.txt manifest or a folder of "
+                         "records, tracking.run_records); implies --build-only")
     ap.add_argument("--experiment", default="prompted-explore")
     ap.add_argument("--out", type=Path, default=None)
     ap.add_argument("--n-jobs", type=int, default=2)
@@ -347,9 +350,12 @@ def main(argv=None) -> int:
         profile["seeds"] = sorted(set(args.seeds))
     if args.guides is not None:
         profile["guides"] = list(args.guides)
-    from prompted_explore.tracking.mlflow_store import prepare_store
+    if args.records is not None:  # committed run records: read-only, nothing is launched into them
+        args.tracking_uri, args.build_only = str(args.records), True
+    else:
+        from prompted_explore.tracking.mlflow_store import prepare_store
 
-    prepare_store(args.tracking_uri, args.experiment)
+        prepare_store(args.tracking_uri, args.experiment)
     jobs = planned_jobs(profile, args.parts)
     planned = planned_hashes(profile, [j for js in jobs.values() for j in js], args.overrides)
     missing = missing_runs(args.tracking_uri, args.experiment, planned, args.llm_build, args.numeric_domain)
@@ -363,7 +369,7 @@ def main(argv=None) -> int:
     build_outputs(args.tracking_uri, args.experiment, jobs, planned, out, f"{args.profile} profile",
                   references=references_for(args.reference_runs, profile, args.overrides), llm_build=args.llm_build,
                   numeric=args.numeric_domain)
-    write_meta(out, "python -m prompted_explore.experiments.reproduce " + masked_uri(" ".join(argv if argv is not None else sys.argv[1:])),
+    write_meta(out, "python -m prompted_explore.campaign.reproduce " + masked_uri(" ".join(argv if argv is not None else sys.argv[1:])),
                ROOT, profile=args.profile, parts=args.parts, seeds=profile["seeds"], planned_runs=len(planned),
                launched=[] if args.build_only else [list(m) for m in missing],
                missing=[list(m) for m in missing] if args.build_only else [], wall_time_s=round(time.time() - t0, 1))
