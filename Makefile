@@ -13,7 +13,7 @@ LLAMA_WHEELS = $(HOME)/.cache/prompted-explore/llama-wheels/$(LLAMA_BUILD)
 
 .DEFAULT_GOAL := help
 ARGS ?=
-.PHONY: help install lock chromium train sweep sweep-ray sweep-slurm reproduce-table table mlflow-ui mlflow-server screenshot demo test test-all lint bench eval-scenes scenes clean
+.PHONY: help install lock chromium train sweep sweep-ray sweep-slurm reproduce-table table tables record mlflow-ui mlflow-server screenshot demo test test-all lint bench eval-scenes scenes clean
 
 help: ## show this help
 	@grep -hE '^[a-zA-Z_-]+:.*?## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*?## "}; {printf "  \033[36m%-12s\033[0m %s\n", $$1, $$2}'
@@ -99,13 +99,27 @@ reproduce-table: $(STAMP) ## run the missing runs (PROFILE=paper|quick, PARTS=ta
 table: $(STAMP) ## Table I (mean, 95 % CI, seeds, paper figures) from TRACKING_URI (default: the SQLite store) into outputs/results
 	$(PY) -m prompted_explore.analysis.table --tracking-uri '$(TRACKING_URI)' --out outputs/results
 
+OUT ?= outputs/tables
+tables: $(STAMP) ## rebuild every results folder's tables and figures from the committed run records into OUT/<folder> (~12 min), checked against the committed .md/.csv
+	$(PY) -m prompted_explore.campaign.tables --out $(OUT) --check $(ARGS)
+
+record: $(STAMP) ## keep finished runs as run records in experiments/results/records (RUN="<id> ..."; default every FINISHED run of TRACKING_URI), then git add them
+	$(PY) -m prompted_explore.tracking.run_records export --tracking-uri '$(TRACKING_URI)' $(if $(RUN),--run-id $(RUN))
+
 MLFLOW_PORT ?= 5000
 # MLflow's GenAI job runners (eight huey processes) are of no use to this project: off
 MLFLOW_ENV := MLFLOW_SERVER_ENABLE_JOB_EXECUTION=false MLFLOW_DISABLE_TELEMETRY=true DO_NOT_TRACK=true
 DASHBOARD_LINK = $(PY) -m prompted_explore.analysis.dashboard --store $(STORE) --ui http://127.0.0.1:$(1)
-mlflow-ui: $(STAMP) ## serve the project's MLflow store on 127.0.0.1:5000 only (prints the runs-table link)
-	@$(call DASHBOARD_LINK,5000)
-	$(MLFLOW_ENV) $(PY) -m mlflow ui --backend-store-uri $(DEFAULT_STORE) --host 127.0.0.1 --port 5000
+# RECORDS=all (or a folder's records.txt) loads the committed run records into a store of their own, fresh or
+# topped up (outputs/records/mlflow.db), and serves that: a fresh clone's dashboard of the paper-scale runs
+RECORDS ?=
+RECORDS_DB = outputs/records/mlflow.db
+UI_STORE = $(if $(RECORDS),sqlite:///$(CURDIR)/$(RECORDS_DB),$(DEFAULT_STORE))
+mlflow-ui: $(STAMP) ## serve the project's MLflow store on 127.0.0.1:5000 only; RECORDS=all serves the committed paper-scale runs
+	@if [ -n "$(RECORDS)" ]; then mkdir -p $(dir $(RECORDS_DB)) && $(PY) -m prompted_explore.tracking.run_records load \
+	  $(if $(filter all,$(RECORDS)),experiments/results/records,$(RECORDS)) --tracking-uri $(UI_STORE); fi
+	@$(PY) -m prompted_explore.analysis.dashboard --store $(patsubst sqlite:///%,%,$(UI_STORE)) --ui http://127.0.0.1:5000
+	$(MLFLOW_ENV) $(PY) -m mlflow ui --backend-store-uri $(UI_STORE) --host 127.0.0.1 --port 5000
 
 mlflow-server: $(STAMP) ## tracking server for runs on several machines: SQLite store + artifacts served from outputs/artifacts, on 127.0.0.1:5000 (MLFLOW_PORT=...; docs/dashboard.md)
 	@echo "runs log to it with logger.tracking_uri=http://127.0.0.1:$(MLFLOW_PORT)"

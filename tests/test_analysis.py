@@ -398,9 +398,21 @@ def test_fig3_draws_the_gate_from_its_fork_and_the_reference_policies_as_lines(m
     llm = next(k for k in drawn if k.startswith("LLM+SAC + reward"))
     assert drawn[llm][0] == 1000
     # the legend's steps are the sustained crossing (0.8, 0.8, 0.85 from 20,000), not the first evaluation at 0.7
-    assert "sustained 0.7: 20,000 ± 0 steps (2/2 runs)" in llm
+    assert "sustained 0.7: median 20,000 steps (2/2 runs reached it)" in llm
     assert drawn["heuristic policy (no learning): 0.877"][1] == [0.877, 0.877]
     assert drawn["random valid primitive (no learning): 0.183"][1] == [0.183, 0.183]
+
+
+def test_reach_label_gives_the_median_over_every_run_and_how_many_reached_it():
+    """A legend over partly censored runs: the median counts a run that never held the threshold as later than
+    any that did (so 2 of 5 give no median), never a mean over the lucky ones."""
+    from prompted_explore.analysis.curves import _reach_label
+
+    nan = float("nan")
+    assert _reach_label(pd.DataFrame({"steps": [4000, 6000, 5000, 9000, nan]})) == "median 6,000 steps (4/5 runs reached it)"
+    assert _reach_label(pd.DataFrame({"steps": [19000, 20000, nan, nan, nan]})) == "median not reached (2/5 runs reached it)"
+    assert _reach_label(pd.DataFrame({"steps": [4000, 6000]})) == "median 5,000 steps (2/2 runs reached it)"
+    assert _reach_label(pd.DataFrame({"steps": [nan, nan]})) == "never reached (0/2 runs)"
 
 
 def test_reference_rows_join_table_one(tmp_path):

@@ -16,7 +16,7 @@ RANK = {
     "run": 4,
     "train": 5, "demo": 5,
     "analysis": 6,
-    "experiments": 7,
+    "campaign": 7,
 }
 
 

@@ -138,3 +138,26 @@ def test_a_pruned_copy_that_cannot_be_prepared_leaves_the_full_model_answering(m
         assert caplog.text.count("cannot prepare") == 1
     finally:
         handler._llm.close()
+
+
+def test_the_vocabulary_loads_without_a_context_warning_and_tokenizes_as_llama_does(capfd, full_vocab):
+    """``vocab_model`` is the tokenizer ``Llama(vocab_only=True)`` uses, without the context that made llama.cpp
+    print ``n_ctx_seq (512) > n_ctx_train (0)`` on every run's terminal; the pruned copy keeps the model's
+    context length (the warning was never about it)."""
+    import gguf
+
+    capfd.readouterr()
+    vocab = pv.vocab_model(model_path())
+    err = capfd.readouterr().err
+    assert "n_ctx_train" not in err and "overflow" not in err, err
+    texts = [PromptTemplate.load("compact_v1").vocabulary_text(), b"Push the red block", bytes(range(32, 127))]
+    for text in texts:
+        for bos in (True, False):
+            assert vocab.tokenize(text, add_bos=bos, special=False) == full_vocab.tokenize(text, add_bos=bos, special=False)
+    ids = full_vocab.tokenize(texts[0], add_bos=True, special=False)
+    assert vocab.detokenize(ids, special=False) == full_vocab.detokenize(ids)
+    assert (vocab.n_vocab(), vocab.token_eos()) == (full_vocab.n_vocab(), full_vocab.token_eos())
+    vocab.close()
+    path, _ = pv.pruned_model(model_path(), ids)
+    field = gguf.GGUFReader(str(path)).fields["gemma3.context_length"]
+    assert int(field.contents()) == 32768

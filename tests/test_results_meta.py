@@ -1,6 +1,8 @@
 """Every results folder under experiments/results carries a meta.json of one schema: what ran (command,
 commit, date, wall time) and whether it is still the current result (status, superseded_by). The results
-hold results only: the scripts that launched archived runs live in experiments/scripts/."""
+hold results only (the scripts that launched past campaigns are in git history; a campaign is a plan in conf/). Under
+archive/ a folder is superseded (by a current one) or archived (a one-off that no current claim rests on); the
+run records (records/) and the recipe that rebuilds the tables from them (tables.yaml) are no result."""
 
 from __future__ import annotations
 
@@ -14,7 +16,7 @@ import pytest
 RESULTS = Path(__file__).resolve().parents[1] / "experiments" / "results"
 METAS = sorted(RESULTS.rglob("meta.json"))
 HEX = re.compile(r"[0-9a-f]{7,40}")
-STATUSES = ("current", "superseded")
+STATUSES = ("current", "superseded", "archived")
 
 
 def _id(path: Path) -> str:
@@ -51,8 +53,10 @@ def test_meta_json_follows_the_schema(path):
 
     assert meta["status"] in STATUSES
     by = meta["superseded_by"]
-    if meta["status"] == "current":
-        assert by is None, "a current result is superseded by nothing"
+    if meta["status"] in ("current", "archived"):
+        assert by is None, f"a{'n' if meta['status'] == 'archived' else ''} {meta['status']} result is superseded by nothing"
+        if meta["status"] == "archived":
+            assert isinstance(meta.get("archived_note"), str) and meta["archived_note"].strip()
     else:
         assert by is not None or (isinstance(meta.get("superseded_note"), str) and meta["superseded_note"].strip()), \
             "a superseded result names what replaced it (superseded_by or superseded_note)"
@@ -72,19 +76,19 @@ def test_current_results_apart_from_the_archive():
     for path in METAS:
         status = json.loads(path.read_text())["status"]
         archived = path.relative_to(RESULTS).parts[0] == "archive"
-        assert status == ("superseded" if archived else "current"), f"{_id(path)}: {status} belongs {'in' if archived else 'outside'} archive/"
+        assert (status in ("superseded", "archived")) == archived, f"{_id(path)}: {status} belongs {'in' if status != 'current' else 'outside'} archive/"
 
 
 def test_no_scripts_inside_the_results():
     scripts = sorted(str(p.relative_to(RESULTS)) for p in RESULTS.rglob("*") if p.is_file() and p.suffix in (".sh", ".py"))
-    assert not scripts, f"move these to experiments/scripts/<results folder>/: {scripts}"
+    assert not scripts, f"results hold results, not scripts: {scripts}"
 
 
 def test_every_folder_with_files_has_a_meta_json():
     without = []
-    for folder in [RESULTS, *(p for p in RESULTS.rglob("*") if p.is_dir())]:
-        if not any(p.is_file() and not (folder == RESULTS and p.name == "README.md") for p in folder.iterdir()):
-            continue  # (the index of experiments/results is no result)
+    for folder in [RESULTS, *(p for p in RESULTS.rglob("*") if p.is_dir() and p != RESULTS / "records")]:
+        if not any(p.is_file() and not (folder == RESULTS and p.name in ("README.md", "tables.yaml")) for p in folder.iterdir()):
+            continue  # (the index of experiments/results and the tables' recipe are no result)
         chain = [folder, *folder.parents]
         chain = chain[:chain.index(RESULTS) + 1]
         if not any((d / "meta.json").is_file() for d in chain):
@@ -104,7 +108,7 @@ def test_write_meta_fills_the_schema_defaults(tmp_path, monkeypatch):
     datetime.fromisoformat(meta["date"])
 
     meta = json.loads(run_environment.write_meta(tmp_path / "b", "python x.py", root, wall_time_s=1.5,
-                                                 status="superseded", superseded_by="paper_pinned").read_text())
+                                                 status="superseded", superseded_by="table1").read_text())
     assert meta["wall_time_s"] == 1.5 and "wall_time_note" not in meta
-    assert meta["status"] == "superseded" and meta["superseded_by"] == "paper_pinned"
+    assert meta["status"] == "superseded" and meta["superseded_by"] == "table1"
     assert list(meta)[:3] == ["command", "commit", "date"] and list(meta)[-1] == "environment"

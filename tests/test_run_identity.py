@@ -185,7 +185,7 @@ def test_committed_runs_keep_their_config_hash():
     import pandas as pd
 
     results = Path(__file__).resolve().parents[1] / "experiments" / "results"
-    runs = pd.concat([pd.read_csv(results / d / "runs.csv") for d in ("archive/paper", "paper_pinned")])
+    runs = pd.concat([pd.read_csv(results / d / "runs.csv") for d in ("archive/paper", "table1")])
     runs = runs[runs["params.guidance.t_guide"].isin([0, 5000])]
     assert len(runs) >= 15
     for _, r in runs.iterrows():

@@ -1,26 +1,12 @@
-"""experiments/window_guides.py and window_vs_policy.py: the exploratory window comparisons pair the right runs
+"""analysis.window_guides and analysis.window_vs_policy: the exploratory window comparisons pair the right runs
 by seed and window, and their differences are the hand-computed ones."""
 
-import importlib.util
-from pathlib import Path
 
 import pandas as pd
 import pytest
 
+from prompted_explore.analysis import window_guides, window_vs_policy
 from prompted_explore.analysis.stats import comparisons
-
-ROOT = Path(__file__).resolve().parents[1]
-
-
-def _load(name: str):
-    spec = importlib.util.spec_from_file_location(name, ROOT / "experiments" / f"{name}.py")
-    module = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(module)
-    return module
-
-
-window_guides = _load("window_guides")
-window_vs_policy = _load("window_vs_policy")
 
 
 def _run(method: str, seed: int, t: int, success: float, steps: float | None) -> dict:

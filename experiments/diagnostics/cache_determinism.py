@@ -6,7 +6,7 @@ and with a half-warm cache (the cold run's answers, every other one deleted, so 
 hits alternate: what used to change the answers after a hit). Compares the proposals (prompt hash, raw
 answer, validity, in order) and every MLflow metric except wall-clock ones.
 
-    python experiments/diagnostics/cache_determinism.py --out experiments/results/cache_determinism [overrides ...]
+    python experiments/diagnostics/cache_determinism.py --out experiments/results/determinism/cache [overrides ...]
 """
 
 from __future__ import annotations

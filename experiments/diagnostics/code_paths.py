@@ -63,7 +63,6 @@ def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", type=Path)
     args = ap.parse_args()
-    sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "src"))
     from prompted_explore.core.cpu_pin import PIN_SWITCH, VARIABLES, cpu_model
 
     t0, rows = time.time(), {}

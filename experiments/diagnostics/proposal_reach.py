@@ -7,7 +7,7 @@ default), a grasp centre more than 4 cm from the target's. The executed action i
 proposed. This counts such proposals in runs' ``proposals.jsonl`` (each record carries the target's
 pose it was made for), per primitive and per head component. No simulation, no LLM.
 
-    python experiments/diagnostics/proposal_reach.py --out experiments/results/proposal_reach \
+    python experiments/diagnostics/proposal_reach.py --out experiments/results/archive/proposal_reach \
         --proposals outputs/reproduce/paper/default/llm_sac_shaping__seed3/proposals.jsonl ...
 """
 

@@ -7,7 +7,7 @@ executes one push with a uniformly random push head (seeded generator) and count
 which the target has a free closing axis (the scene abstraction's ``free_grasp_yaws``). The heuristic's
 clearing push on the same scenes is the reference. No learning, no LLM.
 
-    python experiments/diagnostics/push_reach.py --scenes 600 --out experiments/results/push_reach
+    python experiments/diagnostics/push_reach.py --scenes 600 --out experiments/results/archive/push_reach
 """
 
 from __future__ import annotations

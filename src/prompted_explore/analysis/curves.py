@@ -92,12 +92,17 @@ def area_under_curve(curves: pd.DataFrame) -> pd.DataFrame:
 
 
 def _reach_label(per_run: pd.DataFrame) -> str:
-    reached = per_run["steps"].dropna()
-    if reached.empty:
-        return f"never reached (0/{len(per_run)} runs)"
-    m, h, _ = mean_ci(reached.tolist())
-    pm = f"{m:,.0f}" if math.isnan(h) else f"{m:,.0f} ± {h:,.0f}"
-    return f"{pm} steps ({len(reached)}/{len(per_run)} runs)"
+    """The legend's steps to the threshold over every run, reached or not: the median (a run that never holds it
+    counts as later than any that does, so a median exists only where most runs reach it) and how many reached it.
+    A mean over the runs that reached it would describe the lucky ones only (2 of 5: "19,500 ± 69,884")."""
+    steps = per_run["steps"].to_numpy(dtype=float)
+    n, k = len(steps), int(np.isfinite(steps).sum())
+    if k == 0:
+        return f"never reached (0/{n} runs)"
+    ordered = np.sort(np.where(np.isfinite(steps), steps, np.inf))
+    median = ordered[(n - 1) // 2] if n % 2 else (ordered[n // 2 - 1] + ordered[n // 2]) / 2
+    text = f"median {median:,.0f} steps" if np.isfinite(median) else "median not reached"
+    return f"{text} ({k}/{n} runs reached it)"
 
 
 def plot_time_to_success(curves: pd.DataFrame, out: Path, threshold: float = 0.7,
@@ -105,7 +110,7 @@ def plot_time_to_success(curves: pd.DataFrame, out: Path, threshold: float = 0.7
                          references: dict[str, float] | None = None, stem: str = "time_to_success") -> dict[str, Path]:
     """Fig. 3: success against training steps per method, mean with a 95 % band, the threshold line, the
     sustained steps-to-threshold per run (three evaluations averaging it: one lucky 30-episode evaluation cannot set
-    it; mean over the runs that hold it) in the legend, and a marker where the *mean curve* first reaches it.
+    it; the median over every run and how many reached it) in the legend, and a marker where the *mean curve* first reaches it.
 
     ``starts``: a method drawn only from that step (the PPO gate from its fork: before it, its run *is* the
     LLM row's SAC phase, and drawing it there hides that row). ``references``: label -> success rate of a

@@ -9,7 +9,7 @@ row is reported two-sided and unadjusted; no domain is claimed better. Five seed
 the seeds' own spread, so "no difference resolved" is the expected answer even if the domains differ a little.
 
     python -m prompted_explore.analysis.domain_effect \
-        --runs-csv experiments/results/paper_pinned/runs.csv experiments/results/numeric_domain/runs.csv \
+        --runs-csv experiments/results/table1/runs.csv experiments/results/numeric_domain/runs.csv \
         --methods sac_shaping --out DIR
 
 Each runs.csv needs reproduce's ``numeric_domain`` column; a run in several files counts once (by run_id).

@@ -8,7 +8,7 @@ correlation of X + Y with X − Y is zero exactly when var X = var Y). Two-sided
 tables: the project's pre-registered tests are the confirmation's (experiments/protocols/confirm.md). Five seeds
 resolve only a large ratio; "not resolved" is the expected answer for a modest one.
 
-    python -m prompted_explore.analysis.seed_spread --runs-csv experiments/results/confirm/runs.csv --out DIR
+    python -m prompted_explore.analysis.seed_spread --runs-csv experiments/results/confirmation/runs.csv --out DIR
 """
 
 from __future__ import annotations

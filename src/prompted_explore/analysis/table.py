@@ -32,7 +32,7 @@ TABLE_I = {
     "sac_shaping": "SAC + reward shaping (no LLM)",
 }
 LEVELS = ("low", "medium", "high")
-# Reference rows, no learning (experiments/reference_policies.py): the policy on the same final evaluation
+# Reference rows, no learning (prompted_explore.campaign.reference_policies): the policy on the same final evaluation
 REFERENCE_POLICIES = {
     "heuristic_policy": "heuristic policy (no learning)",
     "random_policy": "random valid primitive (no learning)",

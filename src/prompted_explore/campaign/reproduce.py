@@ -56,14 +56,14 @@ from prompted_explore.analysis.table import (
     write_table,
 )
 from prompted_explore.analysis.window_claims import tests_markdown, window_tests
-from prompted_explore.core.project import ROOT
-from prompted_explore.core.run_environment import write_meta
 from prompted_explore.campaign.grids import WINDOW_GUIDES, paper_seeds, table_methods, window_t_guides
 from prompted_explore.campaign.llm_build import CHOICES as LLM_BUILDS
 from prompted_explore.campaign.llm_build import counted_runs
 from prompted_explore.campaign.numeric_domain import CHOICES as NUMERIC_DOMAINS
 from prompted_explore.campaign.numeric_domain import counted_runs as counted_in_domain
 from prompted_explore.campaign.numeric_domain import domain_counts, domains_markdown, run_domains
+from prompted_explore.core.project import ROOT
+from prompted_explore.core.run_environment import write_meta
 from prompted_explore.run.config_compose import compose_train
 from prompted_explore.tracking.mlflow_store import configured_tracking_uri, masked_uri
 

@@ -219,3 +219,73 @@ def source_frame(source, experiment: str = "prompted-explore") -> pd.DataFrame:
 def source_history(source):
     """(run_id, key) -> [(step, value), ...] over ``source`` (records, or a store's URI)."""
     return RecordHistory(load_records(Path(source))) if is_record_source(source) else mlflow_history(source)
+
+
+SOURCE_TAG = "record.run_id"  # an imported run's tag: the id of the run its record was exported from
+
+
+def import_records(records: list[dict], tracking_uri: str, experiment: str = "prompted-explore") -> int:
+    """Load records into a store as FINISHED runs (``make mlflow-ui RECORDS=...``: the dashboard over the committed
+    runs): tags, params, every metric's last value and the kept curves (HISTORY_PREFIXES) at their steps, the
+    original start and end times; tagged ``SOURCE_TAG``. A record already imported (by that tag) is skipped, so a
+    second call adds nothing. Returns how many runs were created."""
+    from mlflow.entities import Metric, Param
+
+    from prompted_explore.tracking.mlflow_store import import_mlflow
+
+    client = import_mlflow().MlflowClient(tracking_uri=tracking_uri)
+    exp = client.get_experiment_by_name(experiment)
+    exp_id = exp.experiment_id if exp else client.create_experiment(experiment)
+    have = {r.data.tags.get(SOURCE_TAG) for r in client.search_runs([exp_id], max_results=50000)}
+    created = 0
+    for record in records:
+        if record["run_id"] in have:
+            continue
+        tags = {**record["tags"], SOURCE_TAG: record["run_id"], "mlflow.runName": record.get("run_name") or ""}
+        run = client.create_run(exp_id, start_time=record["start_time"], tags=tags, run_name=record.get("run_name"))
+        stamp = record["end_time"] or record["start_time"]
+        metrics = [Metric(k, float(v), stamp, int(step)) for k, points in record["history"].items() for step, v in points]
+        metrics += [Metric(k, float(v), stamp, 0) for k, v in record["metrics"].items() if k not in record["history"]]
+        params = [Param(k, str(v)) for k, v in record["params"].items()]
+        for i in range(0, len(params), 100):  # MLflow's batch limits: 100 params, 1,000 metrics a call
+            client.log_batch(run.info.run_id, params=params[i:i + 100])
+        for i in range(0, len(metrics), 1000):
+            client.log_batch(run.info.run_id, metrics=metrics[i:i + 1000])
+        client.set_terminated(run.info.run_id, record["status"], end_time=record["end_time"])
+        created += 1
+    return created
+
+
+def main(argv: list[str] | None = None) -> None:
+    """``make record`` (export finished runs as records, then ``git add`` them) and ``make mlflow-ui RECORDS=...``
+    (load records into a store for the dashboard)."""
+    import argparse
+
+    from prompted_explore.tracking.mlflow_store import configured_tracking_uri, masked_uri
+
+    ap = argparse.ArgumentParser(description="Compact run records: export finished MLflow runs, or load records into a store.")
+    sub = ap.add_subparsers(dest="cmd", required=True)
+    ex = sub.add_parser("export", help="write the records of a store's finished runs")
+    ex.add_argument("--tracking-uri", default=configured_tracking_uri(), help="the store to read (default: the project's)")
+    ex.add_argument("--run-id", nargs="*", default=None, help="these runs (default: every FINISHED run of the experiment)")
+    ex.add_argument("--out", type=Path, default=None, help="where the records go (default: experiments/results/records)")
+    ld = sub.add_parser("load", help="load records (a folder, a record, a records.txt manifest) into a store")
+    ld.add_argument("source", type=Path, nargs="+")
+    ld.add_argument("--tracking-uri", required=True, help="the store to load into (a fresh one: sqlite:///outputs/records/mlflow.db)")
+    for p in (ex, ld):
+        p.add_argument("--experiment", default="prompted-explore")
+    args = ap.parse_args(argv)
+    if args.cmd == "export":
+        out = args.out or default_pool(Path("."))
+        paths = export_runs(args.tracking_uri, out, args.experiment, args.run_id or None)
+        kb = sum(p.stat().st_size for p in paths) / 1024
+        print(f"{len(paths)} run record(s) from {masked_uri(args.tracking_uri)} in {out} ({kb:,.0f} KB); "
+              f"commit them: git add {out}")
+        return
+    records = {r["run_id"]: r for source in args.source for r in load_records(source)}
+    n = import_records(list(records.values()), args.tracking_uri, args.experiment)
+    print(f"{n} run(s) loaded into {masked_uri(args.tracking_uri)} ({len(records) - n} were there already)")
+
+
+if __name__ == "__main__":
+    main()

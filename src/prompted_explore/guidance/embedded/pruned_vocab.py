@@ -137,18 +137,31 @@ def pruned_model(src: Path, covered: Iterable[int]) -> tuple[Path, np.ndarray]:
 
 def prepare(src: Path, texts: bytes) -> tuple[Path, PrunedVocabulary]:
     """The pruned copy of ``src`` covering ``texts`` and its id maps (loads ``src``'s vocabulary only)."""
-    from llama_cpp import Llama
-
-    full = Llama(model_path=str(src), vocab_only=True, verbose=False)
+    full = vocab_model(src)
     path, keep = pruned_model(src, full.tokenize(texts, add_bos=True, special=False))
     return path, PrunedVocabulary(full, keep)
+
+
+def vocab_model(src: Path):
+    """The original file's vocabulary alone, as llama.cpp loads it (``vocab_only``), without a llama context.
+
+    Why not ``Llama(..., vocab_only=True)``: that also opens a context, and a vocabulary-only model has no
+    hyper-parameters, so llama.cpp warns ``n_ctx_seq (512) > n_ctx_train (0) -- possible training context
+    overflow`` on every run's terminal (the pruned copy keeps the model's context length, 32,768). ``Llama``'s
+    own tokenize / detokenize / n_vocab / token_eos are these methods of this object, so the ids are the same."""
+    import llama_cpp
+    from llama_cpp._internals import LlamaModel
+
+    params = llama_cpp.llama_model_default_params()
+    params.vocab_only = True
+    return LlamaModel(path_model=str(src), params=params, verbose=False)
 
 
 class PrunedVocabulary:
     """Tokenise with the full vocabulary, compute with the pruned model: id maps both ways."""
 
     def __init__(self, full, keep: np.ndarray) -> None:
-        self.full = full  # a vocab-only llama_cpp.Llama of the original file
+        self.full = full  # the original file's vocabulary (vocab_model)
         self.keep = np.asarray(keep, dtype=np.int64)
         self.to_pruned = np.full(full.n_vocab(), -1, dtype=np.int64)
         self.to_pruned[self.keep] = np.arange(len(self.keep))
@@ -160,7 +173,7 @@ class PrunedVocabulary:
         return ids.tolist()
 
     def detokenize(self, ids: list[int]) -> bytes:
-        return self.full.detokenize(self.keep[np.asarray(ids, dtype=np.int64)].tolist())
+        return self.full.detokenize(self.keep[np.asarray(ids, dtype=np.int64)].tolist(), special=False)
 
     def token_eos(self) -> int:
         return int(self.to_pruned[self.full.token_eos()])
