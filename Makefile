@@ -134,7 +134,7 @@ screenshot: $(STAMP) chromium ## docs/img/dashboard.png: eval/success_rate of th
 demo: $(STAMP) ## render one heuristic episode (high occlusion) to outputs/demo/episode.gif
 	$(PY) -m prompted_explore.demo --occlusion high --seed 0
 
-test: $(STAMP) ## fast test tier (< 10 min on 2 cores)
+test: $(STAMP) ## fast test tier (~15 min on 2 quiet cores, ~23 min beside make train)
 	$(PY) -m pytest -q -m "not slow"
 
 test-all: $(STAMP) ## every test, slow ones included

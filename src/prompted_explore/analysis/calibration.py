@@ -1,7 +1,7 @@
 """The learnability calibration table (docs/calibration.md) from its MLflow store.
 
     python -m prompted_explore.analysis.calibration --tracking-uri sqlite:///outputs/calibration/mlflow.db \
-        --out experiments/results/calibration
+        --out experiments/results/archive/calibration
 
 One row per calibration variant (``params.variant``, conf/calib/): seeds, final success (mean and
 95 % CI over seeds, per occlusion level), the push share of the final evaluation's primitives, the
@@ -101,7 +101,7 @@ def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--tracking-uri", default="sqlite:///outputs/calibration/mlflow.db")
     ap.add_argument("--experiment", default="prompted-explore")
-    ap.add_argument("--out", type=Path, default=Path("experiments/results/calibration"))
+    ap.add_argument("--out", type=Path, default=Path("experiments/results/archive/calibration"))
     args = ap.parse_args(argv)
     runs = load_runs(args.tracking_uri, args.experiment)
     if runs.empty or "params.variant" not in runs:

@@ -9,7 +9,7 @@ the gate's final success and their difference, the gate's lowest periodic evalua
 policies' per-episode grasp rate (what the gate's dual ascent constrains).
 
     python -m prompted_explore.campaign.gate_calibration --store sqlite:///outputs/gatecal/mlflow.db \\
-        --low-level 0=low/sac_shaping_seed0.zip 1=low/sac_shaping_seed1.zip --out results/calibration/gate
+        --low-level 0=low/sac_shaping_seed0.zip 1=low/sac_shaping_seed1.zip --out results/archive/calibration/gate
 
 The gate runs are the ones whose ``gate.low_level`` parameter names one of the given files.
 """
