@@ -254,6 +254,15 @@ def test_reproduce_runs_only_what_is_missing(tmp_path, monkeypatch):
 
     assert runs_csv["numeric_domain"].tolist() == [numeric_domain()]  # the run made here, tagged with its domain
     assert f"| sac_shaping | {numeric_domain()} | 1 |" in (out / "summary.md").read_text()
+    # --record keeps the campaign's runs as records and names them; the tables rebuilt from them are the same
+    (out / "records").mkdir()
+    assert reproduce.main([*args, "--build-only", "--record"]) == 0
+    assert len(list((out / "records").glob("*.json"))) == 1
+    again = tmp_path / "from_records"
+    assert reproduce.main(["--profile", "tiny", "--parts", "table", "--records", str(out / "records.txt"),
+                           "--out", str(again), *tiny]) == 0
+    for name in ("table1.md", "table1.csv", "runs.csv", "summary.md"):
+        assert (again / name).read_bytes() == (out / name).read_bytes(), name
 
 
 def test_reproduce_plans_every_part():

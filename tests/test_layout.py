@@ -122,3 +122,25 @@ def test_every_run_file_name_is_spelled_once():
     spelled = [f"{p.relative_to(SRC)}:{n.lineno} {n.value!r}" for p in SRC.rglob("*.py") if p.name != "run_files.py"
                for n in ast.walk(ast.parse(p.read_text())) if isinstance(n, ast.Constant) and n.value in names]
     assert not spelled, spelled
+
+
+def test_no_tracked_file_names_a_machine_path():
+    """Nothing in the project names a machine path: scripts, configs, docs and results' commands are relative to the
+    repository (a run record's paths are scrubbed on export, tracking/run_records.py)."""
+    import re
+    import subprocess
+
+    root = SRC.parents[1]
+    files = subprocess.run(["git", "ls-files"], cwd=root, capture_output=True, text=True, check=True).stdout.split()
+    machine = re.compile(r"(?<![\w.<~])/(?:work|root|home|Users)/[A-Za-z0-9_.-]+")
+    found = []
+    for name in files:
+        path = root / name
+        if path.suffix in (".png", ".pdf", ".gz", ".zip", ".npy") or not path.is_file():
+            continue
+        try:
+            text = path.read_text()
+        except UnicodeDecodeError:
+            continue
+        found += [f"{name}: {m.group(0)}" for m in machine.finditer(text)][:1]
+    assert not found, "\n".join(found[:20])

@@ -161,3 +161,17 @@ def test_the_vocabulary_loads_without_a_context_warning_and_tokenizes_as_llama_d
     path, _ = pv.pruned_model(model_path(), ids)
     field = gguf.GGUFReader(str(path)).fields["gemma3.context_length"]
     assert int(field.contents()) == 32768
+
+
+def test_llama_cpps_warnings_stay_off_the_terminal(capfd):
+    """A context and a completion print none of llama.cpp's warnings (its Python callback reads ggml's warning level
+    as an error: "llama_kv_cache_iswa: using full-size SWA cache" on every run's terminal); errors still show."""
+    from prompted_explore.guidance.embedded import model as embedded_model
+
+    capfd.readouterr()
+    llama = load_llama(model_path(), 512, 1, 0)
+    llama("Push the", max_tokens=2)
+    err = capfd.readouterr().err
+    assert "llama_" not in err and "SWA" not in err, err
+    assert embedded_model._log_state["callback"] is not None
+    llama.close()

@@ -55,3 +55,34 @@ def test_the_link_check_sees_a_missing_file(tmp_path):
     (tmp_path / "there.md").write_text("x")
     page.write_text("[a](there.md) [b](missing.md#x) [c](https://example.org) [d](#anchor) [e](there.md#y)")
     assert broken_links(page, tmp_path) == ["p.md: missing.md#x"]
+
+
+NUMBER = re.compile(r"\d[\d,]*\.\d+")
+
+
+def _tables_text(folders: list[Path]) -> str:
+    """The committed tables of these folders (every .md but READMEs: the files make tables rebuilds), commas dropped."""
+    text = "".join(p.read_text() for f in folders for p in sorted(f.glob("*.md")) if p.name != "README.md")
+    return text.replace(",", "")
+
+
+def _section(text: str, start: str, end: str) -> str:
+    return text[text.index(start):text.index(end)]
+
+
+def test_readme_numbers_come_from_the_tables_it_links():
+    """Every decimal number of the README's Table I and findings is in a committed table of the folder its line links
+    (tables that tests/test_tables.py rebuilds from the run records), so no README number is typed by hand."""
+    text = README.read_text()
+    table = _section(text, "## Table I", "## What was found")
+    results = ROOT / "experiments" / "results"
+    have = _tables_text([results / "table1"])
+    missing = [n for n in NUMBER.findall(table) if n.replace(",", "") not in have]
+    for line in _section(text, "## What was found", "Every row").splitlines():
+        if not line.startswith("- "):
+            continue
+        folders = [(ROOT / t).parent for t in LINK.findall(line) if t.startswith("experiments/results/")]
+        assert folders, f"a finding without a results folder: {line[:60]}"
+        have = _tables_text(folders)
+        missing += [f"{n} ({line[2:40]}...)" for n in NUMBER.findall(line) if n.replace(",", "") not in have]
+    assert not missing, missing

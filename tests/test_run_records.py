@@ -91,9 +91,9 @@ def test_records_load_into_a_fresh_store_and_export_again_unchanged(records, tmp
 
 
 def test_machine_paths_are_scrubbed():
-    assert rr.scrub("/work/main/experiments/scenes") == "experiments/scenes"
-    assert rr.scrub("sqlite:////work/pin17/mlflow.db") == rr.MACHINE_PATH
-    assert rr.scrub("/root/.cache/x") == rr.MACHINE_PATH
+    assert rr.scrub("/srv/checkout/experiments/scenes") == "experiments/scenes"
+    assert rr.scrub("sqlite:////srv/store/mlflow.db") == rr.MACHINE_PATH
+    assert rr.scrub("/opt/cache/x") == rr.MACHINE_PATH
     assert rr.scrub("llm_sac_shaping") == "llm_sac_shaping"
 
 

@@ -139,9 +139,10 @@ def launch_order(methods: list[str]) -> list[str]:
 
 
 def launch(missing: list[Job], profile: dict, extra: list[str], tracking_uri: str, n_jobs: int,
-           runs_dir: Path = ROOT / "outputs" / "reproduce") -> None:
+           runs_dir: Path = ROOT / "outputs" / "reproduce", launcher: str = "joblib") -> None:
     """One Hydra joblib multirun per set of extra overrides: methods x seeds run side by side,
-    ``n_jobs`` at a time (methods missing the same seeds share a multirun)."""
+    ``n_jobs`` at a time (methods missing the same seeds share a multirun); ``launcher``: any Hydra launcher the
+    project configures (joblib, basic, submitit_local, ray, submitit_slurm: docs/cluster.md)."""
     seeds_of: dict[tuple[tuple[str, ...], str], list[int]] = {}
     for method, seed, over in missing:
         seeds_of.setdefault((over, method), []).append(seed)
@@ -153,8 +154,9 @@ def launch(missing: list[Job], profile: dict, extra: list[str], tracking_uri: st
         # continues each unfinished run from its last checkpoint when launched again
         sweep_dir = Path(runs_dir) / profile["budget"] / ("_".join(over).replace("=", "-") or "default")
         cmd = [sys.executable, "-m", "prompted_explore.train", "-m", f"experiment={','.join(launch_order(methods))}",
-               f"seed={','.join(map(str, seeds))}", f"budget={profile['budget']}", *over, "hydra/launcher=joblib",
-               f"hydra.launcher.n_jobs={n_jobs}", f"logger.tracking_uri={tracking_uri}", "logger.progress_bar=false",
+               f"seed={','.join(map(str, seeds))}", f"budget={profile['budget']}", *over, f"hydra/launcher={launcher}",
+               *([f"hydra.launcher.n_jobs={n_jobs}"] if launcher == "joblib" else []),
+               f"logger.tracking_uri={tracking_uri}", "logger.progress_bar=false",
                f"hydra.sweep.dir={sweep_dir}", "resume=auto", *extra]
         print("launching:", masked_uri(" ".join(cmd[2:])), flush=True)
         subprocess.run(cmd, cwd=ROOT, check=True)
@@ -311,6 +313,23 @@ def references_for(option: str, profile: dict, overrides: list[str]) -> pd.DataF
     return reference_runs(Path(option), profile["budget"], profile["seeds"])
 
 
+def record_runs(tracking_uri: str, experiment: str, planned: dict[Job, str], out: Path, llm_build: str,
+                numeric: str, pool: Path | None = None) -> Path:
+    """Keep the counted planned runs as run records (``tracking.run_records``: into ``pool``, default
+    experiments/results/records/) and name them in ``out``/records.txt, the manifest ``make tables`` reads."""
+    from prompted_explore.tracking.run_records import default_pool, export_runs
+
+    runs = stored_runs(tracking_uri, experiment, llm_build, numeric).drop_duplicates("tags.config_hash", keep="first")
+    runs = runs[runs["tags.config_hash"].isin(set(planned.values()))] if "tags.config_hash" in runs else runs.iloc[0:0]
+    pool = pool or default_pool(out / "records.txt")
+    export_runs(tracking_uri, pool, experiment, list(runs["run_id"]))
+    lines = [f"{r.run_id}  # {r['tags.method']}  seed {r['tags.seed']}" for _, r in runs.iterrows()]
+    (out / "records.txt").write_text("# the runs behind this folder's tables; their records in the records/ pool\n"
+                                     + "".join(line + "\n" for line in sorted(lines)))
+    print(f"{len(lines)} run record(s) in {pool}; manifest {out / 'records.txt'} (git add both)", flush=True)
+    return out / "records.txt"
+
+
 def main(argv=None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--profile", choices=sorted(PROFILES), default="paper")
@@ -343,6 +362,10 @@ def main(argv=None) -> int:
     ap.add_argument("--numeric-domain", choices=NUMERIC_DOMAINS, default="any",
                     help="any: count runs of every numeric domain (summary.md says which row mixes them); current: "
                          "only runs of this machine's domain (cpu_pin.numeric_domain; the others are relaunched)")
+    ap.add_argument("--launcher", default="joblib", help="the runs' Hydra launcher: joblib (--n-jobs at a time), basic, "
+                    "submitit_local, ray, submitit_slurm (docs/cluster.md)")
+    ap.add_argument("--record", action="store_true", help="then keep the counted runs as run records (experiments/"
+                    "results/records/) and name them in --out/records.txt: a campaign's results, ready to commit")
     ap.add_argument("overrides", nargs="*", help="extra Hydra overrides applied to every run (part of its identity)")
     args = ap.parse_args(argv)
     profile = dict(PROFILES[args.profile])
@@ -364,7 +387,7 @@ def main(argv=None) -> int:
         return 0
     t0 = time.time()
     if missing and not args.build_only:
-        launch(missing, profile, args.overrides, args.tracking_uri, args.n_jobs, args.runs_dir)
+        launch(missing, profile, args.overrides, args.tracking_uri, args.n_jobs, args.runs_dir, args.launcher)
     out = args.out or ROOT / "experiments" / "results" / args.profile
     build_outputs(args.tracking_uri, args.experiment, jobs, planned, out, f"{args.profile} profile",
                   references=references_for(args.reference_runs, profile, args.overrides), llm_build=args.llm_build,
@@ -373,6 +396,8 @@ def main(argv=None) -> int:
                ROOT, profile=args.profile, parts=args.parts, seeds=profile["seeds"], planned_runs=len(planned),
                launched=[] if args.build_only else [list(m) for m in missing],
                missing=[list(m) for m in missing] if args.build_only else [], wall_time_s=round(time.time() - t0, 1))
+    if args.record and args.records is None:
+        record_runs(args.tracking_uri, args.experiment, planned, out, args.llm_build, args.numeric_domain)
     print((out / "summary.md").read_text())
     return 0
 

@@ -52,12 +52,41 @@ def batch_invariant() -> None:
             "it with `make install` (CMAKE_ARGS -DGGML_LLAMAFILE=OFF -DGGML_CPU_REPACK=OFF, in the Makefile).")
 
 
+# ggml's log levels (ggml.h): llama-cpp-python 0.3's callback still maps them as an older enum (2 WARNING, 3 ERROR),
+# so with verbose=False llama.cpp's warnings (level 3) reach the terminal as errors: "llama_kv_cache_iswa: using
+# full-size SWA cache" at every run's first proposal. Only ggml's errors are shown.
+GGML_LOG_ERROR, GGML_LOG_CONT = 4, 5
+_log_state = {"last": 0, "callback": None}
+
+
+def quiet_llama_log() -> None:
+    """Route llama.cpp's log to a callback that prints its errors only (idempotent; the callback is kept alive)."""
+    if _log_state["callback"] is not None:
+        return
+    import ctypes
+    import sys
+
+    import llama_cpp
+    import llama_cpp._logger  # noqa: F401  (installs its callback at import: ours must come after it)
+
+    @llama_cpp.llama_log_callback
+    def callback(level: int, text: bytes, user_data: ctypes.c_void_p) -> None:
+        level = _log_state["last"] if level == GGML_LOG_CONT else level
+        if level == GGML_LOG_ERROR:
+            print(text.decode("utf-8", "replace"), end="", flush=True, file=sys.stderr)
+        _log_state["last"] = level
+
+    _log_state["callback"] = callback
+    llama_cpp.llama_log_set(callback, ctypes.c_void_p(0))
+
+
 def load_llama(path: Path, n_ctx: int, n_threads: int | str, seed: int):
     """A llama context on ``path`` with this job's share of the CPUs (``cpu_share.thread_share``), on a
     build and in a process whose logits do not depend on batching (``batch_invariant``)."""
     from llama_cpp import Llama
 
     batch_invariant()
+    quiet_llama_log()
     threads = thread_share(n_threads)
     # n_threads_batch too: llama-cpp-python defaults it to every CPU, and prompt evaluation and our
     # drafted batches run on it (measured: two sweep jobs left at the default made ~4 proposals/min

@@ -152,6 +152,9 @@ def vocab_model(src: Path):
     import llama_cpp
     from llama_cpp._internals import LlamaModel
 
+    from prompted_explore.guidance.embedded.model import quiet_llama_log
+
+    quiet_llama_log()
     params = llama_cpp.llama_model_default_params()
     params.vocab_only = True
     return LlamaModel(path_model=str(src), params=params, verbose=False)
