@@ -569,3 +569,15 @@ def test_runs_table_columns_do_not_depend_on_the_stores_column_order():
     assert list(first.columns)[:4] == ["run_id", "tags.method", "tags.seed", "tags.config_hash"]
     assert "params.other" not in first.columns
     assert first.iloc[0]["metrics.final/success_rate"] == 0.5
+
+
+def test_the_wall_time_estimate_fills_the_lanes_longest_first_from_the_records():
+    from prompted_explore.campaign import reproduce
+
+    seconds = {("llm_sac_shaping", "paper"): 7200.0, ("sac_shaping", "paper"): 3600.0}
+    missing = [("llm_sac_shaping", 0, ()), ("sac_shaping", 0, ()), ("sac_shaping", 1, ()), ("geometry_sac_shaping", 0, ())]
+    text = reproduce.estimate_wall_time(missing, "paper", 2, seconds)
+    assert text.startswith("estimated wall time: 2.0 h for 3 run(s) on 2 lane(s)")  # 2 h | 1 h + 1 h
+    assert "1 run(s) without a recorded time" in text
+    recorded = reproduce.record_seconds()  # the committed records: every Table I method has a time
+    assert {m for m, b in recorded if b == "paper"} >= {"llm_sac_shaping", "llm_sac_ppo_gate", "sac_shaping"}

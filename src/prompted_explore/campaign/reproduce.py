@@ -162,6 +162,33 @@ def launch(missing: list[Job], profile: dict, extra: list[str], tracking_uri: st
         subprocess.run(cmd, cwd=ROOT, check=True)
 
 
+def record_seconds(pool: Path | None = None) -> dict[tuple[str, str], float]:
+    """(method, budget) -> the median wall time of that method's committed runs (run records: end - start), the
+    figures an estimate can rest on. They ran two side by side on a 2-core machine, as ``make reproduce-table`` does."""
+    from prompted_explore.tracking.run_records import default_pool, read_record
+
+    pool = pool or default_pool(ROOT / "experiments" / "results" / "records.txt")
+    times: dict[tuple[str, str], list[float]] = {}
+    for path in sorted(Path(pool).glob("*.json")):
+        r = read_record(path)
+        key = (r["tags"].get("method"), r["params"].get("budget.name"))
+        if r["end_time"] and r["start_time"] and r["params"].get("guidance.t_guide") in (None, "5000", "0"):
+            times.setdefault(key, []).append((r["end_time"] - r["start_time"]) / 1000)
+    return {k: float(pd.Series(v).median()) for k, v in times.items()}
+
+
+def estimate_wall_time(missing: list[Job], budget: str, n_jobs: int, seconds: dict[tuple[str, str], float]) -> str:
+    """What the user waits for: the missing runs' median times from the records, longest first on ``n_jobs`` lanes."""
+    known = sorted((seconds[(m, budget)] for m, _, _ in missing if (m, budget) in seconds), reverse=True)
+    unknown = sum((m, budget) not in seconds for m, _, _ in missing)
+    lanes = [0.0] * max(1, n_jobs)
+    for t in known:
+        lanes[lanes.index(min(lanes))] += t
+    text = f"estimated wall time: {max(lanes) / 3600:.1f} h for {len(known)} run(s) on {len(lanes)} lane(s)"
+    text += " (median run times of the committed records, 2-core machine)"
+    return text + (f"; {unknown} run(s) without a recorded time not counted" if unknown else "")
+
+
 def _reference_lines(references: pd.DataFrame | None) -> dict[str, float]:
     """The policies that do not learn (heuristic, random): label -> mean final success, Fig. 3's horizontal lines."""
     if references is None or "tags.method" not in references:
@@ -387,7 +414,9 @@ def main(argv=None) -> int:
         return 0
     t0 = time.time()
     if missing and not args.build_only:
+        print(estimate_wall_time(missing, profile["budget"], args.n_jobs, record_seconds()), flush=True)
         launch(missing, profile, args.overrides, args.tracking_uri, args.n_jobs, args.runs_dir, args.launcher)
+        print(f"launched runs done: {(time.time() - t0) / 3600:.2f} h wall time", flush=True)
     out = args.out or ROOT / "experiments" / "results" / args.profile
     build_outputs(args.tracking_uri, args.experiment, jobs, planned, out, f"{args.profile} profile",
                   references=references_for(args.reference_runs, profile, args.overrides), llm_build=args.llm_build,
