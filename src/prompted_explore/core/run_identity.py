@@ -31,7 +31,7 @@ from prompted_explore.core.run_files import CHECKPOINT, CHECKPOINT_OLD, IDENTITY
 
 VOLATILE = ("paths", "logger", "resume", "hydra", "run_name")
 IDENTITY_FILE = IDENTITY
-PROPOSER_PREFIX = {"llm": "llm_", "heuristic": "heuristic_", "random": "random_"}
+PROPOSER_PREFIX = {"llm": "llm_", "heuristic": "heuristic_", "random": "random_", "mixture": "mixture_"}
 # An LLM given a prompt without ready answers (the geometry prompt: no candidate grasp or push, no rule; issue 25.3's
 # attribution arm) is another method than the LLM handed the heuristic's candidates: its runs never average into
 # the llm_ rows.

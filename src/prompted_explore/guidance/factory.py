@@ -14,10 +14,17 @@ from prompted_explore.guidance.prompt import PromptTemplate
 from prompted_explore.guidance.proposer_conf import (
     HeuristicProposerConf,
     LLMProposerConf,
+    MixtureProposerConf,
     RandomProposerConf,
     proposer_conf,
 )
-from prompted_explore.guidance.proposers import BaseProposer, HeuristicProposer, LLMProposer, RandomProposer
+from prompted_explore.guidance.proposers import (
+    BaseProposer,
+    HeuristicProposer,
+    LLMProposer,
+    MixtureProposer,
+    RandomProposer,
+)
 from prompted_explore.guidance.validator import Validator, ValidatorConfig
 
 
@@ -33,6 +40,8 @@ def build_proposer(cfg, output_dir: str | Path | None = None, seed: int = 0, val
         return HeuristicProposer(validator=validator, log_path=log_path)
     if isinstance(conf, RandomProposerConf):
         return RandomProposer(seed=conf.seed + seed, validator=validator, log_path=log_path)
+    if isinstance(conf, MixtureProposerConf):
+        return MixtureProposer(conf.q, seed=conf.seed + seed, validator=validator, log_path=log_path)
     # What identifies an answer beyond model name, prompt and sampling: a sampled (T > 0) answer belongs
     # to its run's seed, so a shared cache never hands one seed's draw to another.
     scope: dict = {"seed": seed} if conf.temperature > 0 else {}

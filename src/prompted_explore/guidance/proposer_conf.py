@@ -64,8 +64,19 @@ class RandomProposerConf:
     seed: int = MISSING  # added to the run's seed
 
 
-KINDS = {"llm": LLMProposerConf, "heuristic": HeuristicProposerConf, "random": RandomProposerConf}
-ProposerConf = Union[LLMProposerConf, HeuristicProposerConf, RandomProposerConf]
+@dataclass
+class MixtureProposerConf:
+    """A guide of controlled quality (issue 46): the heuristic's primitive with probability ``q``, else the random
+    guide's draw; both streams from the run's seed (``seed`` added to it, as the random guide's)."""
+
+    kind: str = MISSING
+    q: float = MISSING  # in [0, 1]: 0 is the random guide, 1 the heuristic guide, draw for draw
+    seed: int = MISSING
+
+
+KINDS = {"llm": LLMProposerConf, "heuristic": HeuristicProposerConf, "random": RandomProposerConf,
+         "mixture": MixtureProposerConf}
+ProposerConf = Union[LLMProposerConf, HeuristicProposerConf, RandomProposerConf, MixtureProposerConf]
 
 
 def proposer_conf(cfg) -> ProposerConf:
@@ -75,8 +86,11 @@ def proposer_conf(cfg) -> ProposerConf:
     if kind not in KINDS:
         raise ValueError(f"proposer kind must be one of {sorted(KINDS)}, got {kind!r}")
     try:
-        return OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(KINDS[kind]), data))
+        conf = OmegaConf.to_object(OmegaConf.merge(OmegaConf.structured(KINDS[kind]), data))
     except OmegaConfBaseException as err:
         msg = str(getattr(err, "msg", err)).splitlines()[0]
         key = getattr(err, "full_key", None)
         raise ValueError(f"proposer ({kind}): {f'proposer.{key}: ' if key else ''}{msg}") from err
+    if isinstance(conf, MixtureProposerConf) and not 0.0 <= conf.q <= 1.0:
+        raise ValueError(f"proposer (mixture): proposer.q must lie in [0, 1] (the heuristic's share), got {conf.q}")
+    return conf

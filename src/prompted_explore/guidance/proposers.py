@@ -137,6 +137,31 @@ class RandomProposer(BaseProposer):
         return self._finish(p, abstraction)
 
 
+class MixtureProposer(BaseProposer):
+    """A guide of controlled quality: the heuristic's primitive with probability ``q``, otherwise the random guide's
+    next draw. One coin per call from its own stream (so which proposals are heuristic does not depend on what the
+    random stream drew), and the random draws from ``RandomProposer``'s stream of the same seed: q = 0 proposes what
+    the random guide proposes and q = 1 what the heuristic guide proposes, call for call. ``proposer`` in each
+    proposal's record says which one answered (``mixture/heuristic``, ``mixture/random``)."""
+
+    name = "mixture"
+
+    def __init__(self, q: float, seed: int = 0, **kw) -> None:
+        super().__init__(**kw)
+        self.q = float(q)
+        self.coin = np.random.default_rng([seed, 0x6D6978])  # "mix": a stream apart from the random draws
+        self.random = RandomProposer(seed=seed, validator=self.validator)
+        self.heuristic = HeuristicProposer(validator=self.validator)
+        self.stats.update({"heuristic": 0, "random": 0})
+
+    def propose(self, abstraction: dict) -> Proposal:
+        source = self.heuristic if self.coin.random() < self.q else self.random
+        p = source.propose(abstraction)
+        p.proposer = f"{self.name}/{source.name}"
+        self.stats[source.name] += 1
+        return self._finish(p, abstraction)
+
+
 class LLMProposer(BaseProposer):
     name = "llm"
 
