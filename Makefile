@@ -103,8 +103,8 @@ OUT ?= outputs/tables
 tables: $(STAMP) ## rebuild every results folder's tables and figures from the committed run records into OUT/<folder> (~12 min), checked against the committed .md/.csv
 	$(PY) -m prompted_explore.campaign.tables --out $(OUT) --check $(ARGS)
 
-record: $(STAMP) ## keep finished runs as run records in experiments/results/records (RUN="<id> ..."; default every FINISHED run of TRACKING_URI), then git add them
-	$(PY) -m prompted_explore.tracking.run_records export --tracking-uri '$(TRACKING_URI)' $(if $(RUN),--run-id $(RUN))
+record: $(STAMP) ## keep finished runs: their run records into experiments/results/records and one git commit (RUN="<id> ..."; default every FINISHED run of TRACKING_URI)
+	$(PY) -m prompted_explore.tracking.run_records export --tracking-uri '$(TRACKING_URI)' --commit $(if $(RUN),--run-id $(RUN))
 
 MLFLOW_PORT ?= 5000
 # MLflow's GenAI job runners (eight huey processes) are of no use to this project: off

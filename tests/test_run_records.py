@@ -118,3 +118,31 @@ def test_bad_records_and_manifests_are_refused_by_name(records, tmp_path):
     assert [r["run_id"] for r in rr.load_records(manifest, pool=records)] == [first]
     with pytest.raises(FileNotFoundError, match="no run records at"):
         rr.load_records(tmp_path / "nowhere.txt")
+
+
+def test_make_record_keeps_a_finished_run_in_one_commit(store, tmp_path, monkeypatch):
+    """``make record``: export the run's record and commit it, nothing else (a file staged before stays out)."""
+    import subprocess
+
+    repo = tmp_path / "repo"
+    repo.mkdir()
+    git = lambda *a: subprocess.run(["git", *a], cwd=repo, check=True, capture_output=True, text=True).stdout  # noqa: E731
+    git("init", "-q")
+    git("config", "user.email", "t@example.org")
+    git("config", "user.name", "t")
+    (repo / "other.txt").write_text("staged, not a record")
+    git("add", "other.txt")
+    monkeypatch.chdir(repo)
+    from mlflow.tracking import MlflowClient
+
+    client = MlflowClient(tracking_uri=store)
+    exp = client.get_experiment_by_name("prompted-explore")
+    run_id = client.search_runs([exp.experiment_id], "attributes.status = 'FINISHED' and tags.method = 'sac_shaping'",
+                                max_results=1)[0].info.run_id
+    rr.main(["export", "--tracking-uri", store, "--run-id", run_id, "--out", str(repo / "records"), "--commit"])
+    assert git("log", "--format=%s").startswith("run records: 1 run(s)")
+    assert git("show", "--name-only", "--format=").split() == [f"records/{p.name}" for p in (repo / "records").glob("*.json")]
+    assert "other.txt" in git("diff", "--cached", "--name-only")
+    failed = client.search_runs([exp.experiment_id], "attributes.status = 'FAILED'", max_results=1)[0].info.run_id
+    with pytest.raises(rr.RecordError, match=f"only finished runs.*{failed} \\(FAILED\\)"):
+        rr.export_runs(store, repo / "records", run_ids=[failed])

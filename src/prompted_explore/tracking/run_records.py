@@ -111,6 +111,9 @@ def export_runs(tracking_uri: str, folder: Path, experiment: str = "prompted-exp
     client = import_mlflow().MlflowClient(tracking_uri=tracking_uri)
     if run_ids is not None:
         runs = [client.get_run(r) for r in run_ids]
+        unfinished = [f"{r.info.run_id} ({r.info.status})" for r in runs if r.info.status != "FINISHED"]
+        if unfinished:
+            raise RecordError(f"only finished runs are kept as records: {', '.join(unfinished)}")
     else:
         exp = client.get_experiment_by_name(experiment)
         if exp is None:
@@ -256,6 +259,18 @@ def import_records(records: list[dict], tracking_uri: str, experiment: str = "pr
     return created
 
 
+def commit_records(paths: list[Path]) -> None:
+    """One commit holding these records (and nothing else staged before): a finished run kept as it finishes."""
+    import subprocess
+
+    names = sorted(p.name.rsplit("__", 1)[0] for p in paths)
+    message = f"run records: {len(paths)} run(s) ({', '.join(names[:4])}{', ...' if len(names) > 4 else ''})"
+    files = [str(p) for p in paths]
+    subprocess.run(["git", "add", "--", *files], check=True)
+    done = subprocess.run(["git", "commit", "-m", message, "--", *files], capture_output=True, text=True)
+    print(done.stdout.strip().splitlines()[0] if done.returncode == 0 else f"nothing committed: {done.stdout.strip() or done.stderr.strip()}")
+
+
 def main(argv: list[str] | None = None) -> None:
     """``make record`` (export finished runs as records, then ``git add`` them) and ``make mlflow-ui RECORDS=...``
     (load records into a store for the dashboard)."""
@@ -269,6 +284,7 @@ def main(argv: list[str] | None = None) -> None:
     ex.add_argument("--tracking-uri", default=configured_tracking_uri(), help="the store to read (default: the project's)")
     ex.add_argument("--run-id", nargs="*", default=None, help="these runs (default: every FINISHED run of the experiment)")
     ex.add_argument("--out", type=Path, default=None, help="where the records go (default: experiments/results/records)")
+    ex.add_argument("--commit", action="store_true", help="then git-commit the records written (make record)")
     ld = sub.add_parser("load", help="load records (a folder, a record, a records.txt manifest) into a store")
     ld.add_argument("source", type=Path, nargs="+")
     ld.add_argument("--tracking-uri", required=True, help="the store to load into (a fresh one: sqlite:///outputs/records/mlflow.db)")
@@ -279,8 +295,9 @@ def main(argv: list[str] | None = None) -> None:
         out = args.out or default_pool(Path("."))
         paths = export_runs(args.tracking_uri, out, args.experiment, args.run_id or None)
         kb = sum(p.stat().st_size for p in paths) / 1024
-        print(f"{len(paths)} run record(s) from {masked_uri(args.tracking_uri)} in {out} ({kb:,.0f} KB); "
-              f"commit them: git add {out}")
+        print(f"{len(paths)} run record(s) from {masked_uri(args.tracking_uri)} in {out} ({kb:,.0f} KB)")
+        if args.commit and paths:
+            commit_records(paths)
         return
     records = {r["run_id"]: r for source in args.source for r in load_records(source)}
     n = import_records(list(records.values()), args.tracking_uri, args.experiment)
