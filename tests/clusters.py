@@ -112,11 +112,26 @@ def _wait_started(proc: subprocess.Popen, log: Path, seconds: float = 180.0) -> 
         time.sleep(0.5)
 
 
+def user_shell_env(folder: Path) -> dict[str, str]:
+    """The environment of a shell a user starts the cluster from: none of the CPU pin's variables (the test process
+    has them: importing prompted_explore applied the pin), and, as in a worker that imported numpy before the job's
+    code ran (issue 45), numpy imported at every Python start of the cluster (a sitecustomize on PYTHONPATH)."""
+    from prompted_explore.core.cpu_pin import PIN_SWITCH, VARIABLES
+
+    site = folder / "site"
+    site.mkdir(parents=True, exist_ok=True)
+    (site / "sitecustomize.py").write_text("import numpy  # noqa: F401  (a worker that has numpy before the job)\n")
+    env = {k: v for k, v in os.environ.items() if k not in VARIABLES and k != PIN_SWITCH}
+    env["PYTHONPATH"] = os.pathsep.join(p for p in (str(site), env.get("PYTHONPATH", "")) if p)
+    return env
+
+
 @contextmanager
 def ray_cluster(folder: Path, num_cpus: int = 2) -> Iterator[RayCluster]:
-    """A one-node Ray cluster (token authentication, as Ray's default asks) in its own process session,
-    checked to listen on loopback only (after start and again at the end); on exit the session is
-    stopped and asserted empty, also when the test failed."""
+    """A one-node Ray cluster (token authentication, as Ray's default asks) in its own process session, started
+    from a user's shell environment (``user_shell_env``: no CPU pin, numpy imported before any job), checked to
+    listen on loopback only (after start and again at the end); on exit the session is stopped and asserted empty,
+    also when the test failed."""
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     temp, made = _temp_dir(folder)
@@ -128,7 +143,7 @@ def ray_cluster(folder: Path, num_cpus: int = 2) -> Iterator[RayCluster]:
     log = folder / "ray-start.log"
     with log.open("w") as out:
         proc = subprocess.Popen(_head_command(port, num_cpus, temp), stdout=out, stderr=subprocess.STDOUT,
-                                env={**os.environ, **env}, start_new_session=True)
+                                env={**user_shell_env(folder), **env}, start_new_session=True)
     try:
         _wait_started(proc, log)
         assert_loopback_only(proc.pid)

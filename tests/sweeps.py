@@ -20,14 +20,17 @@ def tiny_budget(**changes: object) -> list[str]:
 
 
 def run_sweep(cwd: Path, overrides: list[str], env: dict[str, str] | None = None,
-              timeout: float = 900) -> subprocess.CompletedProcess:
+              timeout: float = 900, expect_failure: bool = False) -> subprocess.CompletedProcess:
     """``python -m prompted_explore.train -m ...`` in ``cwd`` (sweep folder ``cwd/sweep``); fails the
-    test with the command's stderr unless it exits 0."""
+    test with the command's stderr unless it exits 0 (or, ``expect_failure``, unless it exits non-zero)."""
     Path(cwd).mkdir(parents=True, exist_ok=True)
     args = [sys.executable, "-m", "prompted_explore.train", "-m", *overrides, f"hydra.sweep.dir={cwd}/sweep"]
     done = subprocess.run(args, cwd=cwd, env={**os.environ, **(env or {})}, capture_output=True, text=True,
                           timeout=timeout)
-    assert done.returncode == 0, done.stderr[-4000:]
+    if expect_failure:
+        assert done.returncode != 0, "the sweep exited 0:\n" + done.stderr[-4000:]
+    else:
+        assert done.returncode == 0, done.stderr[-4000:]
     return done
 
 

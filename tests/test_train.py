@@ -361,14 +361,16 @@ def test_gate_needs_its_algo():
     check_consistency(_compose(["experiment=llm_sac_ppo_gate"]))
 
 
-def _sweep(tmp_path, overrides, uri_override=None):
-    """A real Hydra multirun on the joblib launcher (2 jobs), into a temporary store; returns its runs."""
+def _sweep(tmp_path, overrides, uri_override=None, launcher=("hydra/launcher=joblib", "hydra.launcher.n_jobs=2"),
+           expect_failure=False):
+    """A real Hydra multirun (joblib, 2 jobs, unless ``launcher`` says otherwise) into a temporary store; returns its
+    runs (and, ``expect_failure``, the finished command too)."""
     from sweeps import run_sweep, store_runs, tiny_budget
 
     uri = f"sqlite:///{tmp_path}/mlflow.db"
-    run_sweep(tmp_path, [*overrides, "hydra/launcher=joblib", "hydra.launcher.n_jobs=2", *tiny_budget(),
-                         uri_override or f"logger.tracking_uri={uri}"], timeout=600)
-    return store_runs(uri)
+    done = run_sweep(tmp_path, [*overrides, *launcher, *tiny_budget(), uri_override or f"logger.tracking_uri={uri}"],
+                     timeout=600, expect_failure=expect_failure)
+    return (store_runs(uri), done) if expect_failure else store_runs(uri)
 
 
 def test_joblib_multirun_lands_children_under_one_parent(tmp_path):
@@ -392,16 +394,25 @@ def test_sweep_parent_resolves_a_store_under_the_project_root(tmp_path):
     assert all(c.info.status == "FINISHED" for c in children)
 
 
-def test_a_failing_sweep_job_is_recorded_and_the_others_finish(tmp_path):
+@pytest.mark.parametrize("launcher", [("hydra/launcher=joblib", "hydra.launcher.n_jobs=2"), ("hydra/launcher=basic",)],
+                         ids=["joblib", "basic"])
+def test_a_failing_sweep_job_is_recorded_the_others_finish_and_the_sweep_exits_non_zero(tmp_path, launcher):
     # a broken scene file fails that job once its run is open (the training env loads it); the other must
     # still run. (A config value outside its domain fails before any run opens: test_config_domains.py.)
+    # The sweep then exits non-zero naming the failed job and its error's first line; its parent run is FAILED.
     broken = tmp_path / "broken.yaml"
     broken.write_text("format: not-a-scene\n")
-    runs = _sweep(tmp_path, ["experiment=sac_shaping", f"env.scene_files=[],[{broken}]"])
+    runs, done = _sweep(tmp_path, ["experiment=sac_shaping", f"env.scene_files=[],[{broken}]"], launcher=launcher,
+                        expect_failure=True)
     children = sorted((r for r in runs if r.data.tags.get("mlflow.parentRunId")), key=lambda r: r.info.status)
     assert [c.info.status for c in children] == ["FAILED", "FINISHED"]
     assert str(broken) in children[0].data.params["env.scene_files"]
     assert "final/success_rate" in children[1].data.metrics
+    parent = next(r for r in runs if r.data.tags.get("sweep") == "true")
+    assert parent.info.status == "FAILED"
+    assert "1 job(s) of the sweep failed" in done.stderr and f"env.scene_files=[{broken}]" in done.stderr
+    failed_tags = [v for k, v in parent.data.tags.items() if k.startswith("failed_job.")]
+    assert len(failed_tags) == 1 and "broken.yaml" in failed_tags[0]
 
 
 def test_hard_variant_options_restore_the_first_setting():

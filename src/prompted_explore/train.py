@@ -27,6 +27,7 @@ from prompted_explore.run.config_schema import register
 from prompted_explore.run.context import open_run
 from prompted_explore.run.finish import finish
 from prompted_explore.run.phases import plan
+from prompted_explore.tracking.sweep import report_failed_job
 
 register()
 
@@ -63,12 +64,13 @@ def main(cfg: DictConfig) -> float:
     np.seterr(all="ignore")
     try:
         return float(train(cfg)["success_rate"])
-    except Exception:
-        # In a sweep a failing job is recorded (its MLflow run ends FAILED, the traceback is logged)
-        # and the other jobs go on; a single run fails loudly.
+    except Exception as err:
+        # In a sweep a failing job is recorded (its MLflow run ends FAILED, the traceback is logged, the sweep's
+        # callback is told) and the other jobs go on; the sweep then exits non-zero naming it. A single run fails loudly.
         if HydraConfig.get().mode != RunMode.MULTIRUN:
             raise
         logging.getLogger(__name__).error("job %s failed:\n%s", cfg.run_name, traceback.format_exc())
+        report_failed_job(cfg, err)
         return float("nan")
 
 

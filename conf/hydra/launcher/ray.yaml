@@ -17,6 +17,8 @@ ray:
     address: auto              # RAY_ADDRESS, else a cluster started on this machine; none: fail, never start one
     object_store_memory: null  # the launcher adds 75 MB unless the key is set, and ray.init refuses any value
                                # when it attaches to a running cluster
+    runtime_env:               # the CPU pin, in every worker's environment from its start: a worker the cluster
+      env_vars: ${cpu_pin_env:}  # started may import numpy before the job does (issue 45; core/cpu_pin.worker_env)
   remote:
     num_cpus: 2   # per job: SAC trains on one thread (algo.torch_threads); the embedded LLM uses the other
     max_calls: 1  # a fresh worker process per job (as each submitit job is a process of its own):

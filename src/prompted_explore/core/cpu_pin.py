@@ -91,6 +91,14 @@ def pin() -> dict[str, str]:
     return dict(LEVELS.get(level(), {}))
 
 
+def worker_env() -> dict[str, str]:
+    """What a worker process of a cluster needs in its environment *before* it imports numpy or torch: the level in
+    force and its variables. A Ray worker is started by the cluster's raylet, not by the launching process, and may
+    import numpy before the job's code runs, so the pin must reach it at its start (Ray's ``runtime_env``,
+    conf/hydra/launcher/ray.yaml); a pin applied when the job imports prompted_explore is too late there."""
+    return {PIN_SWITCH: level(), **pin()}
+
+
 def apply() -> None:
     """Write the pin into this process's environment (inherited by every child). Raises only for an
     unknown level; a library already loaded is ``verify``'s to report, where a run starts."""

@@ -14,7 +14,7 @@ from dataclasses import dataclass, field, fields, make_dataclass
 from typing import Any, Optional, get_type_hints
 
 from hydra.core.config_store import ConfigStore
-from omegaconf import MISSING
+from omegaconf import MISSING, OmegaConf
 
 from prompted_explore.agents.ppo_gate import GateConfig
 from prompted_explore.guidance.schedule import EpsilonSchedule
@@ -143,5 +143,9 @@ def register() -> None:
     from prompted_explore.core.run_identity import register_method_resolver
 
     register_method_resolver()
+    if not OmegaConf.has_resolver("cpu_pin_env"):  # conf/hydra/launcher/ray.yaml: the pin for the cluster's workers
+        from prompted_explore.core.cpu_pin import worker_env
+
+        OmegaConf.register_new_resolver("cpu_pin_env", worker_env)
     cs = ConfigStore.instance()
     cs.store(name="train_schema", node=TrainConf)

@@ -12,6 +12,7 @@ from __future__ import annotations
 
 import logging
 import os
+from pathlib import Path
 from typing import Any
 
 from hydra.experimental.callback import Callback
@@ -20,6 +21,49 @@ from omegaconf import DictConfig
 from prompted_explore.core.cpu_share import CONCURRENT_JOBS_ENV
 
 PARENT_ENV = "PROMPTED_EXPLORE_PARENT_RUN_ID"
+FAILED_DIR = "failed_jobs"  # in the sweep folder: one file per failed job (its name and its error's first line)
+FAILED_TAG = "failed_job."  # on the parent run: the same, for jobs on machines that do not share the folder
+
+
+class SweepFailed(SystemExit):
+    """Some jobs of a multirun failed: raised after every job has ended, so the command exits 1 printing which.
+    A SystemExit, not an Exception: Hydra turns a callback's exceptions into warnings and exits 0."""
+
+
+def report_failed_job(config: DictConfig, error: BaseException) -> None:
+    """Called by a job that failed (train.main): leaves its name and its error's first line where the launching
+    process looks at the sweep's end — a file in the sweep folder and a tag on the parent run (best effort each:
+    the reason the job failed may be that the store does not answer)."""
+    from hydra.core.hydra_config import HydraConfig
+
+    hydra = HydraConfig.get()
+    name = hydra.job.override_dirname or hydra.job.name
+    first = (str(error).strip().splitlines() or [type(error).__name__])[0]
+    line = f"{name}: {type(error).__name__}: {first}"[:480]
+    try:
+        folder = Path(hydra.sweep.dir) / FAILED_DIR
+        folder.mkdir(parents=True, exist_ok=True)
+        (folder / f"{hydra.job.num}.txt").write_text(line + "\n")
+    except OSError:
+        pass
+    parent = os.environ.get(PARENT_ENV)
+    if parent:
+        try:
+            from prompted_explore.tracking.mlflow_store import import_mlflow
+
+            client = import_mlflow().tracking.MlflowClient(tracking_uri=_tracking_uri(config))
+            client.set_tag(parent, f"{FAILED_TAG}{hydra.job.num}", line)
+        except Exception:  # noqa: BLE001 - the file and the job's log say it already
+            pass
+
+
+def failed_jobs(sweep_dir: str | Path, parent_tags: dict[str, str]) -> list[str]:
+    """Each failed job once, in job order: from the sweep folder's files and the parent run's tags."""
+    found = {k.removeprefix(FAILED_TAG): v for k, v in parent_tags.items() if k.startswith(FAILED_TAG)}
+    folder = Path(sweep_dir) / FAILED_DIR
+    if folder.is_dir():
+        found.update({p.stem: p.read_text().strip() for p in folder.glob("*.txt")})
+    return [found[k] for k in sorted(found, key=lambda k: (len(k), k))]
 
 
 def _tracking_uri(config: DictConfig) -> str:
@@ -70,10 +114,17 @@ class MLflowSweepCallback(Callback):
         from prompted_explore.tracking.mlflow_store import import_mlflow, is_server, masked_uri, server_answers
 
         uri = _tracking_uri(config)
+        failed: list[str] = []
         if is_server(uri) and server_answers(uri) is not None:  # gone mid-sweep: its jobs said so and how to resume
             logging.getLogger(__name__).error("tracking server %s does not answer: sweep run %s stays RUNNING",
                                               masked_uri(uri), self.parent_id)
+            failed = failed_jobs(config.hydra.sweep.dir, {})
         else:
-            import_mlflow().tracking.MlflowClient(tracking_uri=uri).set_terminated(self.parent_id)
+            client = import_mlflow().tracking.MlflowClient(tracking_uri=uri)
+            failed = failed_jobs(config.hydra.sweep.dir, client.get_run(self.parent_id).data.tags)
+            client.set_terminated(self.parent_id, status="FAILED" if failed else "FINISHED")
         os.environ.pop(PARENT_ENV, None)
         os.environ.pop(CONCURRENT_JOBS_ENV, None)
+        if failed:
+            raise SweepFailed(f"{len(failed)} job(s) of the sweep failed (the others ran to their end):\n  "
+                              + "\n  ".join(failed))
