@@ -10,8 +10,8 @@ import json
 import pandas as pd
 import pytest
 
-from prompted_explore.tracking import run_records as rr
 import fixture_store
+from prompted_explore.tracking import run_records as rr
 
 
 @pytest.fixture(scope="module")
