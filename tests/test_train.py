@@ -103,8 +103,10 @@ def test_smoke_run_writes_the_named_metrics(tmp_path, experiment):
         # latency is measured inside the call that the mixer times); never under final/ (not a result)
         assert data.metrics["perf/proposal_s"] >= sum(r["latency_s"] for r in records) - 1e-6
         assert "perf/proposal_s_per_call" in data.metrics
+        # and make train's closing lines say it: calls and seconds in the run's summary
+        assert res["proposals"] == len(records) and res["proposal_s"] == round(data.metrics["perf/proposal_s"], 1)
     else:
-        assert res["action_sources"].get("llm", 0) == 0
+        assert res["action_sources"].get("llm", 0) == 0 and "proposals" not in res
 
 
 def test_same_seed_same_eval(tmp_path):

@@ -55,6 +55,9 @@ def train(cfg: DictConfig) -> dict:
             result = phase.run(ctx, result)
         summary = finish(ctx, result)
     print(json.dumps(summary))
+    if summary.get("proposals"):
+        n, seconds = summary["proposals"], summary["proposal_s"]
+        print(f"proposer:    {n:,} calls, {seconds:,.0f} s in the proposer ({seconds / n:.2f} s a call)", file=sys.stderr)
     print(ctx.recorder.where_to_look(cfg.logger.tracking_uri), file=sys.stderr)  # where a newcomer looks next
     return summary
 

@@ -70,5 +70,8 @@ def finish(ctx: RunContext, result: PhaseResult) -> dict:
     final = final_metrics(ctx, result, summary, len(rows))
     ctx.recorder.write_missing([(k, v, ctx.total_steps) for k, v in final.items()])
     log_artifacts(ctx, result, rows)
-    return {"run_id": ctx.run_id, "success_rate": summary["all"]["success_rate"],
-            "avg_steps": summary["all"]["avg_steps"], "action_sources": result.sources}
+    out = {"run_id": ctx.run_id, "success_rate": summary["all"]["success_rate"],
+           "avg_steps": summary["all"]["avg_steps"], "action_sources": result.sources}
+    if ctx.mixer is not None and ctx.mixer.reasons:  # what the guide cost this run (make train's closing lines)
+        out.update(proposals=int(sum(ctx.mixer.reasons.values())), proposal_s=round(ctx.mixer.proposal_seconds, 1))
+    return out
