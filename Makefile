@@ -13,7 +13,7 @@ LLAMA_WHEELS = $(HOME)/.cache/prompted-explore/llama-wheels/$(LLAMA_BUILD)
 
 .DEFAULT_GOAL := help
 ARGS ?=
-.PHONY: help install lock chromium train sweep sweep-ray sweep-slurm reproduce-table table tables record mlflow-ui mlflow-server screenshot demo test test-all lint bench eval-scenes scenes clean
+.PHONY: help install lock chromium train sweep sweep-ray sweep-slurm reproduce-table table tables record eval-proposer mlflow-ui mlflow-server screenshot demo test test-all lint bench eval-scenes scenes clean
 
 help: ## show this help
 	@grep -hE '^[a-zA-Z_-]+:.*?## ' $(MAKEFILE_LIST) | awk 'BEGIN {FS = ":.*?## "}; {printf "  \033[36m%-12s\033[0m %s\n", $$1, $$2}'
@@ -142,6 +142,10 @@ test-all: $(STAMP) ## every test, slow ones included
 
 lint: $(STAMP) ## ruff lint
 	$(VENV)/bin/ruff check src tests experiments
+
+PROPOSER ?= heuristic random mixture@0.25 mixture@0.5 mixture@0.75 embedded
+eval-proposer: $(STAMP) ## a guide's quality offline: valid / progress / worse share on the fixed 240-decision set (PROPOSER="embedded gpt4o_mini ...", API_BASE=http://host:port/v1)
+	$(PY) experiments/eval_proposer.py --proposers $(PROPOSER) --scenes decisions --per-level 80 $(if $(API_BASE),--api-base $(API_BASE)) --out outputs/eval_proposer
 
 bench: $(STAMP) ## benchmarks: environment primitives/s, proposers (latency, validity, one-step outcome)
 	$(PY) experiments/bench_env.py

@@ -12,11 +12,21 @@ target is held and lifted, a push if it widens the target's free gap (the room o
 axis, min over the axis' two sides, grows by > 5 mm). Latency is per proposal after one warm-up
 call (which loads the model and fills the prompt-prefix cache).
 
-Two scene sets (``--scenes``): ``fresh`` — a freshly sampled scene per seed, no history, as a
+Three scene sets (``--scenes``): ``fresh`` — a freshly sampled scene per seed, no history, as a
 benchmark sees it; ``training`` — the states training asks about: the same kind of seeded scene after
 1-4 uniformly random primitives in the training action frame (blocks scattered by stray pushes,
 failed grasps in the history), each rolled out from its own seed and replayed to its last
-non-terminal state, so the set is reproducible. Every answer is also counted by reason
+non-terminal state, so the set is reproducible; ``decisions`` — the guide-quality benchmark's fixed decision
+set (issue 46.2): scenes of the held-out evaluation range (conf/eval_set/heldout.yaml, at an index no run
+evaluates on) after 0-3 steps of guided early training (each the heuristic's primitive with probability 0.8, the
+window's starting epsilon, else a uniformly random one), so the states are the ones a guided run visits.
+
+    make eval-proposer PROPOSER="heuristic random mixture@0.5 embedded"    # 80 decisions a level, 240 in all
+
+Per decision the proposal is executed once and scored by what it does: *progress* (a grasp that lifts the target,
+or a push that widens its free gap by > 5 mm: frees it or lowers its occlusion), *worse* (the free gap shrinks by
+> 5 mm, or the target is lost), or neither; an invalid proposal is not executed. ``mixture@Q`` is the mixture guide
+at q = Q. The cost (calls, tokens, seconds) is printed. Every answer is also counted by reason
 (``proposers.reason_kind``), which explains a gap between the two sets. Writes Markdown and CSV under
 --out; with --json the last line is one JSON object keyed by "<proposer> [<set>]".
 """
@@ -44,7 +54,10 @@ from prompted_explore.guidance.proposers import reason_kind
 
 ROOT = Path(__file__).resolve().parents[1]
 CONFIGS = {p.stem for p in (ROOT / "conf" / "proposer").glob("*.yaml")}
-SCENE_SETS = ("fresh", "training")
+SCENE_SETS = ("fresh", "training", "decisions")
+HELDOUT = ROOT / "conf" / "eval_set" / "heldout.yaml"
+DECISION_INDEX = 99  # seed_offset + 10,000 x 99 + i: the held-out range, at a seed index no run evaluates on
+GUIDED_EPSILON = 0.8  # the share of the heuristic's primitives in the pre-steps: the window's starting epsilon
 TRAINING_ENV = ROOT / "conf" / "env" / "push_grasp.yaml"  # the action frame training acts in
 
 
@@ -77,6 +90,34 @@ def training_like_states(env: PushGraspEnv, per_level: int, seed: int):
             yield level, info["abstraction"]
 
 
+def decision_states(env: PushGraspEnv, per_level: int, seed: int = 0):
+    """(level, abstraction) of the fixed decision set: a held-out scene after 0-3 guided steps (heuristic with
+    probability GUIDED_EPSILON, else uniform random), replayed to the last state that is not terminal and still
+    has its target. ``seed`` is ignored: the set is fixed, so every proposer is scored on the same decisions."""
+    from prompted_explore.guidance.heuristic import heuristic_primitive
+
+    offset = int(yaml.safe_load(HELDOUT.read_text())["seed_offset"]) + 10_000 * DECISION_INDEX
+    for li, level in enumerate(LEVELS):
+        for i in range(per_level):
+            scene_seed = offset + 1000 * li + i
+            rng = np.random.default_rng(scene_seed)
+            _, info = env.reset(seed=scene_seed, options={"occlusion": level})
+            actions = []
+            for _ in range(i % 4):
+                prim = heuristic_primitive(info["abstraction"]) if rng.random() < GUIDED_EPSILON else None
+                a = (env.encode_primitive(prim, np.zeros(4, dtype=np.float32)) if prim is not None
+                     else rng.uniform(-1, 1, env.action_space.shape).astype(np.float32))
+                _, _, term, trunc, nxt = env.step(a)
+                if term or trunc or nxt["abstraction"]["target"] is None:
+                    break
+                actions.append(a)
+                info = nxt
+            _, info = env.reset(seed=scene_seed, options={"occlusion": level})  # replay the kept prefix
+            for a in actions:
+                _, _, _, _, info = env.step(a)
+            yield level, info["abstraction"]
+
+
 def free_gap(ab: dict) -> float:
     t = ab.get("target")
     if t is None:
@@ -86,6 +127,8 @@ def free_gap(ab: dict) -> float:
 
 
 def proposer_config(name: str, api_base: str | None) -> dict:
+    if name.startswith("mixture@"):  # the mixture guide at a given quality
+        return {**load_proposer_config("mixture"), "q": float(name.split("@", 1)[1])}
     if name in CONFIGS:
         cfg = load_proposer_config(name)
         if api_base and cfg.get("kind") == "llm" and not str(cfg["model"]).startswith("embedded/"):
@@ -103,8 +146,9 @@ def evaluate(name: str, cfg: dict, per_level: int, seed: int, workdir: Path, sce
     proposer = build_proposer(cfg, workdir / f"{name.replace('/', '_')}_{scene_set}", seed=seed)
     _, info = env.reset(seed=10_000 + seed)
     proposer.propose(info["abstraction"])  # warm-up: model load and prefix cache
-    states = training_like_states if scene_set == "training" else fresh_states
+    states = {"training": training_like_states, "decisions": decision_states}.get(scene_set, fresh_states)
     rows = []
+    t_wall = time.perf_counter()
     for level, ab in states(env, per_level, seed):
         before = free_gap(ab)
         p = proposer.propose(ab)
@@ -113,17 +157,23 @@ def evaluate(name: str, cfg: dict, per_level: int, seed: int, workdir: Path, sce
                "reason": p.reason[:80], "reason_kind": reason_kind(p.reason), "history": len(ab["last_actions"]),
                "primitive": p.primitive.name if p.primitive else "", "latency_s": p.latency_s,
                "tokens_in": p.tokens_in, "tokens_out": p.tokens_out, "cost_usd": p.cost_usd,
-               "grasp_held": None, "push_widened": None}
+               "grasp_held": None, "push_widened": None, "progress": False, "worse": False}
         if p.valid:  # executed in the env's own action frame
             _, _, _, _, info2 = env.step(env.encode_primitive(p.primitive, np.zeros(4, dtype=np.float32)))
+            after = info2["abstraction"]
             if p.primitive.name == "grasp":
                 row["grasp_held"] = bool(info2["success"])
             else:
-                row["push_widened"] = free_gap(info2["abstraction"]) > before + 0.005
+                row["push_widened"] = free_gap(after) > before + 0.005
+            row["progress"] = bool(row["grasp_held"] or row["push_widened"])
+            row["worse"] = not row["progress"] and (after["target"] is None or free_gap(after) < before - 0.005)
         rows.append(row)
+    wall = time.perf_counter() - t_wall
     proposer.close()
     env.close()
-    return summarize(rows), rows
+    summary = summarize(rows)
+    summary["wall_s"] = wall
+    return summary, rows
 
 
 def summarize(rows: list[dict]) -> dict:
@@ -142,6 +192,10 @@ def summarize(rows: list[dict]) -> dict:
         "grasp_held_pct": pct(grasps),
         "push_widened_pct": pct(pushes),
         "useful_step_pct": pct(useful),
+        "progress_pct": pct([r["progress"] for r in rows]),
+        "worse_pct": pct([r["worse"] for r in rows]),
+        "calls": len(rows),
+        "latency_total_s": float(sum(lat)),
         "grasps": len(grasps),
         "pushes": len(pushes),
         "latency_p50_s": float(np.percentile(lat, 50)),
@@ -172,6 +226,12 @@ def markdown(results: dict) -> str:
             f"{s['latency_p50_s']:.3f} / {s['latency_p95_s']:.3f} | {s['tokens_in_mean']:.0f} / {s['tokens_out_mean']:.0f} "
             f"| {s['cost_usd_total']:.4f} |"
         )
+    lines += ["", "| proposer [scenes] | decisions | valid % | progress % | worse % | calls | tokens in / out | proposer s | wall s |",
+              "|---|---|---|---|---|---|---|---|---|"]
+    for name, s in results.items():
+        lines.append(f"| {name} | {s['n']} | {s['valid_pct']:.1f} | {s['progress_pct']:.1f} | {s['worse_pct']:.1f} | "
+                     f"{s['calls']} | {s['tokens_in_mean'] * s['n']:,.0f} / {s['tokens_out_mean'] * s['n']:,.0f} | "
+                     f"{s['latency_total_s']:.1f} | {s.get('wall_s', float('nan')):.1f} |")
     lines += ["", "| proposer [scenes] | answers by reason (proposers.reason_kind) |", "|---|---|"]
     for name, s in results.items():
         lines.append(f"| {name} | " + ", ".join(f"{k} {v}" for k, v in s["reasons"].items()) + " |")

@@ -37,3 +37,23 @@ def test_the_heuristic_is_scored_on_both_sets_with_reasons(tmp_path):
         assert summary["n"] == 6 and sum(summary["reasons"].values()) == 6
         assert {r["scenes"] for r in rows} == {scene_set}
     assert "| heuristic [fresh] |" in mod.markdown({"heuristic [fresh]": summary})
+
+
+def test_the_decision_set_is_fixed_and_scores_a_guide_by_what_its_proposal_does(tmp_path):
+    """The guide-quality benchmark (issue 46.2): the same held-out decisions whatever the seed, all three levels,
+    states after guided steps; the heuristic makes progress where the random guide does not, and the mixture at
+    q = 0 is the random guide decision for decision."""
+    mod = _module()
+    env = PushGraspEnv(config=yaml.safe_load(mod.TRAINING_ENV.read_text()))
+    first = [(lv, json.dumps(ab, sort_keys=True, default=str)) for lv, ab in mod.decision_states(env, 4, seed=0)]
+    again = [(lv, json.dumps(ab, sort_keys=True, default=str)) for lv, ab in mod.decision_states(env, 4, seed=7)]
+    env.close()
+    assert first == again and [lv for lv, _ in first] == ["low"] * 4 + ["medium"] * 4 + ["high"] * 4
+    assert sum(len(json.loads(a)["last_actions"]) > 0 for _, a in first) >= 3  # guided steps before some decisions
+    scored = {name: mod.evaluate(name, mod.proposer_config(name, None), 10, 0, tmp_path, "decisions")
+              for name in ("heuristic", "random", "mixture@0")}
+    (h, _), (r, r_rows), (m0, m_rows) = scored["heuristic"], scored["random"], scored["mixture@0"]
+    assert h["n"] == 30 and h["progress_pct"] > 50 > r["progress_pct"]
+    assert [(x["valid"], x["progress"], x["worse"]) for x in m_rows] == [(x["valid"], x["progress"], x["worse"]) for x in r_rows]
+    table = mod.markdown({"heuristic [decisions]": h})
+    assert "| heuristic [decisions] | 30 |" in table and "progress %" in table

@@ -170,3 +170,20 @@ def test_text_endpoint_for_a_base_model_is_as_usable_as_the_embedded_path(llama_
     assert v_served >= 0.5, [p.reason for p in served]  # usable answers, not only a returned call
     assert all(p.tokens_in > 100 and p.tokens_out > 5 for p in served if p.valid)
 
+
+
+def test_the_guide_quality_benchmark_scores_a_model_behind_a_server(llama_server, tmp_path):
+    """make eval-proposer against an OpenAI-compatible server (the packaged model behind llama_cpp.server on
+    loopback): a user's model is scored through litellm on the fixed decision set, its cost counted."""
+    import importlib.util
+    from pathlib import Path
+
+    spec = importlib.util.spec_from_file_location("eval_proposer", Path(__file__).resolve().parents[1] / "experiments" / "eval_proposer.py")
+    mod = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(mod)
+    cfg = {**mod.proposer_config("openai_text", llama_server), "model": "text-completion-openai/gemma"}
+    summary, rows = mod.evaluate("openai_text", cfg, 2, 0, tmp_path, "decisions")
+    assert summary["n"] == summary["calls"] == 6 and {r["scenes"] for r in rows} == {"decisions"}
+    assert summary["tokens_in_mean"] > 100 and summary["latency_total_s"] > 0
+    assert summary["valid_pct"] > 0  # answers that were executed and scored, not only returned calls
+    assert 0 <= summary["progress_pct"] + summary["worse_pct"] <= summary["valid_pct"] + 1e-9
