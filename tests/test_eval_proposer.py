@@ -53,6 +53,7 @@ def test_the_decision_set_is_fixed_and_scores_a_guide_by_what_its_proposal_does(
     scored = {name: mod.evaluate(name, mod.proposer_config(name, None), 10, 0, tmp_path, "decisions")
               for name in ("heuristic", "random", "mixture@0")}
     (h, _), (r, r_rows), (m0, m_rows) = scored["heuristic"], scored["random"], scored["mixture@0"]
+    assert m0["progress_pct"] == r["progress_pct"]
     assert h["n"] == 30 and h["progress_pct"] > 50 > r["progress_pct"]
     assert [(x["valid"], x["progress"], x["worse"]) for x in m_rows] == [(x["valid"], x["progress"], x["worse"]) for x in r_rows]
     table = mod.markdown({"heuristic [decisions]": h})
