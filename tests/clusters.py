@@ -115,15 +115,28 @@ def _wait_started(proc: subprocess.Popen, log: Path, seconds: float = 180.0) -> 
 def user_shell_env(folder: Path) -> dict[str, str]:
     """The environment of a shell a user starts the cluster from: none of the CPU pin's variables (the test process
     has them: importing prompted_explore applied the pin), and, as in a worker that imported numpy before the job's
-    code ran (issue 45), numpy imported at every Python start of the cluster (a sitecustomize on PYTHONPATH)."""
+    code ran (issue 45), numpy imported at every Python start of the cluster (a sitecustomize on PYTHONPATH), each
+    Ray worker noting in ``site/workers/<pid>`` the pin's numpy variable as numpy saw it (``numpy_saw_the_pin``)."""
     from prompted_explore.core.cpu_pin import PIN_SWITCH, VARIABLES
 
     site = folder / "site"
-    site.mkdir(parents=True, exist_ok=True)
-    (site / "sitecustomize.py").write_text("import numpy  # noqa: F401  (a worker that has numpy before the job)\n")
+    (site / "workers").mkdir(parents=True, exist_ok=True)
+    # every Ray worker notes what numpy saw at its import (the pin's variable or nothing): machine-independent
+    # evidence of whether the pin reached the worker before numpy did (on an AVX-512 CPU the job also refuses)
+    (site / "sitecustomize.py").write_text(
+        "import os, sys\n"
+        "import numpy  # noqa: F401  (a worker that has numpy before the job)\n"
+        "if any('default_worker' in a for a in sys.argv):\n"
+        f"    open(os.path.join({str(site / 'workers')!r}, str(os.getpid())), 'w').write("
+        "os.environ.get('NPY_DISABLE_CPU_FEATURES', ''))\n")
     env = {k: v for k, v in os.environ.items() if k not in VARIABLES and k != PIN_SWITCH}
     env["PYTHONPATH"] = os.pathsep.join(p for p in (str(site), env.get("PYTHONPATH", "")) if p)
     return env
+
+
+def numpy_saw_the_pin(folder: Path) -> list[str]:
+    """What numpy saw of the pin in each Ray worker of the cluster started in ``folder`` (one entry a worker)."""
+    return [p.read_text() for p in sorted((Path(folder) / "site" / "workers").glob("*"))]
 
 
 @contextmanager

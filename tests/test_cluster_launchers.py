@@ -11,7 +11,7 @@ from pathlib import Path
 
 import pytest
 
-from clusters import ray_cluster
+from clusters import numpy_saw_the_pin, ray_cluster
 from servers import mlflow_server
 from sweeps import run_sweep, store_runs, tiny_budget
 
@@ -115,6 +115,9 @@ def test_ray_smoke_one_job_attaches_to_the_cluster_as_a_child(tmp_path):
     assert tags["runtime.cpu_pin"] == cpu_pin.level()
     if cpu_pin.enabled():
         assert tags["runtime.torch_cpu_capability"] == cpu_pin.pin()["ATEN_CPU_CAPABILITY"].upper()
+        # the cluster was started without the pin and its workers import numpy before any job (issue 45): the job's
+        # worker had the pin in its environment already then (Ray's runtime_env), on any CPU
+        assert cpu_pin.pin()["NPY_DISABLE_CPU_FEATURES"] in numpy_saw_the_pin(tmp_path / "cluster")
 
 
 @pytest.mark.slow
