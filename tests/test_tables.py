@@ -1,5 +1,5 @@
 """make tables: every results folder built from training runs is rebuilt from its committed run records, and its
-.md and .csv files equal the committed ones byte for byte (issue 44.2). The full rebuild (every folder, ~12 min
+.md and .csv files equal the committed ones byte for byte (issue 44.2). The full rebuild (every folder, ~35 min
 on 2 cores) is in the slow tier; the fast tier checks that the records are complete, compact and machine-path
 free, that each folder's manifest names exactly the runs of its committed runs.csv, and rebuilds Table I."""
 
@@ -66,3 +66,43 @@ def test_table_one_rebuilds_from_the_records_byte_for_byte(tmp_path):
 def test_every_folder_rebuilds_from_the_records_byte_for_byte(tmp_path):
     tables.build(tmp_path)
     assert tables.differences(tmp_path, list(RECIPE)) == []
+
+
+NUMBER = re.compile(r"(?<!issue )(?<!issues )\d[\d,]*\.\d+")
+# The few README numbers that no rebuilt file holds, each with where it comes from (checked by hand, 2026-12-24)
+NOT_REBUILT = {
+    ("table1", "66.9"): "the superseded pinned rerun's seeds 0 and 2 (a table of 2026-12-16, runs no longer in the manifest)",
+    ("confirmation", "11.9"): "a per-seed difference, LLM guide − heuristic policy, seed 5 (runs.csv − reference_runs.csv)",
+    ("window", "0.0956"): "critic losses of two runs' training logs at step 523 (train/* curves are not kept in a record)",
+    ("window", "0.0961"): "the same",
+}
+
+
+def _rebuilt_values() -> tuple[str, set[str]]:
+    """What the rebuilt files say: their text (commas dropped), and every runs.csv / reference_runs.csv value and
+    per-method mean as a README writes it (a fraction as a percentage with one decimal, or with 1-4 decimals)."""
+    text = "".join(p.read_text() for f in RECIPE for p in (tables.RESULTS / f).glob("*")
+                   if p.suffix in (".md", ".csv") and p.name != "README.md").replace(",", "")
+    values: set[str] = set()
+    frames = [pd.read_csv(tables.RESULTS / f / "runs.csv") for f in RECIPE]
+    frames += [pd.read_csv(p) for p in tables.RESULTS.rglob("reference_runs.csv") if "archive" not in p.parts]
+    for df in frames:
+        method = df["tags.method"] if "tags.method" in df else df.get("policy")
+        numeric = df.apply(pd.to_numeric, errors="coerce")
+        means = numeric.groupby(method.values).mean() if method is not None else numeric.iloc[0:0]
+        for v in pd.concat([numeric.stack(), means.stack()]):
+            values |= {f"{v * 100:.1f}", f"{v:.1f}", f"{v:.2f}", f"{v:.3f}", f"{v:.4f}"}
+    return text, values
+
+
+def test_the_numbers_of_the_results_readmes_are_in_what_make_tables_rebuilds():
+    """Every decimal number in the README of a folder that make tables rebuilds is in a rebuilt file (a table, a
+    runs.csv value or a per-method mean), or is one of NOT_REBUILT, named with its source."""
+    text, values = _rebuilt_values()
+    missing = []
+    for folder in RECIPE:
+        for n in NUMBER.findall((tables.RESULTS / folder / "README.md").read_text()):
+            bare = n.replace(",", "")
+            if bare not in text and bare not in values and (folder, n) not in NOT_REBUILT:
+                missing.append(f"{folder}: {n}")
+    assert not missing, missing
