@@ -396,8 +396,10 @@ def test_sweep_parent_resolves_a_store_under_the_project_root(tmp_path):
     assert all(c.info.status == "FINISHED" for c in children)
 
 
-@pytest.mark.parametrize("launcher", [("hydra/launcher=joblib", "hydra.launcher.n_jobs=2"), ("hydra/launcher=basic",)],
-                         ids=["joblib", "basic"])
+@pytest.mark.parametrize("launcher", [
+    ("hydra/launcher=joblib", "hydra.launcher.n_jobs=2"), ("hydra/launcher=basic",),
+    pytest.param(("hydra/launcher=slurm_local", "hydra.launcher.cpus_per_task=1", "hydra.launcher.mem_gb=2"),
+                 marks=pytest.mark.slow)], ids=["joblib", "basic", "submitit"])
 def test_a_failing_sweep_job_is_recorded_the_others_finish_and_the_sweep_exits_non_zero(tmp_path, launcher):
     # a broken scene file fails that job once its run is open (the training env loads it); the other must
     # still run. (A config value outside its domain fails before any run opens: test_config_domains.py.)
