@@ -100,7 +100,7 @@ table: $(STAMP) ## Table I (mean, 95 % CI, seeds, paper figures) from TRACKING_U
 	$(PY) -m prompted_explore.analysis.table --tracking-uri '$(TRACKING_URI)' --out outputs/results
 
 OUT ?= outputs/tables
-tables: $(STAMP) ## rebuild every results folder's tables and figures from the committed run records into OUT/<folder> (~35 min on 2 cores, most of it paired bootstrap statistics), checked against the committed .md/.csv
+tables: $(STAMP) ## rebuild every results folder's tables and figures from the committed run records into OUT/<folder> (35-60 min on 2 busy cores, most of it paired bootstrap statistics), checked against the committed .md/.csv
 	$(PY) -m prompted_explore.campaign.tables --out $(OUT) --check $(ARGS)
 
 record: $(STAMP) ## keep finished runs: their run records into experiments/results/records and one git commit (RUN="<id> ..."; default every FINISHED run of TRACKING_URI)
@@ -134,7 +134,7 @@ screenshot: $(STAMP) chromium ## docs/img/dashboard.png: eval/success_rate of th
 demo: $(STAMP) ## render one heuristic episode (high occlusion) to outputs/demo/episode.gif
 	$(PY) -m prompted_explore.demo --occlusion high --seed 0
 
-test: $(STAMP) ## fast test tier (~15 min on 2 quiet cores, ~23 min beside make train)
+test: $(STAMP) ## fast test tier (~15 min on 2 quiet cores; 23-31 min beside other jobs)
 	$(PY) -m pytest -q -m "not slow"
 
 test-all: $(STAMP) ## every test, slow ones included
