@@ -139,3 +139,24 @@ def _in_submitit_layout(sweep: Path, run) -> None:
     job = sweep / ".submitit" / str(job_id)
     assert (job / f"{job_id}_submitted.pkl").is_file() and (job / f"{job_id}_0_result.pkl").is_file()
     assert run.info.run_id in (job / f"{job_id}_0_log.out").read_text()
+
+
+@pytest.mark.slow
+def test_a_ray_sweep_with_a_failed_job_exits_non_zero_naming_it(tmp_path):
+    """Issue 45.3 on Ray: the other job runs to its end, then the sweep exits non-zero naming the failed job and its
+    error's first line, and its parent run ends FAILED (the job's report reaches the launching process as a tag on
+    the parent run: a Ray worker need not share the sweep folder)."""
+    from sweeps import store_runs
+
+    broken = tmp_path / "broken.yaml"
+    broken.write_text("format: not-a-scene\n")
+    uri = f"sqlite:///{tmp_path}/mlflow.db"
+    with ray_cluster(tmp_path / "cluster") as cluster:
+        done = run_sweep(tmp_path, ["experiment=sac_sparse", f"env.scene_files=[],[{broken}]", *RAY, *BUDGET,
+                                    f"logger.tracking_uri={uri}", "logger.experiment=ray-fail"], cluster.env,
+                         expect_failure=True)
+    runs = store_runs(uri, "ray-fail")
+    parent = next(r for r in runs if r.data.tags.get("sweep") == "true")
+    children = sorted((r for r in runs if r.data.tags.get("mlflow.parentRunId")), key=lambda r: r.info.status)
+    assert parent.info.status == "FAILED" and [c.info.status for c in children] == ["FAILED", "FINISHED"]
+    assert "1 job(s) of the sweep failed" in done.stderr and "broken.yaml" in done.stderr
