@@ -18,12 +18,17 @@ def _module():
     return mod
 
 
+def _twice(mod, states, seeds: tuple[int, int]) -> tuple[list, list]:
+    """A scene set's (level, state as JSON) drawn twice, with these seeds, in the training action frame."""
+    env = PushGraspEnv(config=yaml.safe_load(mod.TRAINING_ENV.read_text()))
+    drawn = [[(lv, json.dumps(ab, sort_keys=True, default=str)) for lv, ab in states(env, 4, seed=s)] for s in seeds]
+    env.close()
+    return drawn[0], drawn[1]
+
+
 def test_training_like_states_are_reproducible_states_with_history():
     mod = _module()
-    env = PushGraspEnv(config=yaml.safe_load(mod.TRAINING_ENV.read_text()))
-    first = [(lv, json.dumps(ab, sort_keys=True, default=str)) for lv, ab in mod.training_like_states(env, 4, seed=3)]
-    again = [(lv, json.dumps(ab, sort_keys=True, default=str)) for lv, ab in mod.training_like_states(env, 4, seed=3)]
-    env.close()
+    first, again = _twice(mod, mod.training_like_states, (3, 3))
     assert first == again and [lv for lv, _ in first] == ["low"] * 4 + ["medium"] * 4 + ["high"] * 4
     states = [json.loads(a) for _, a in first]
     assert all(s["target"] is not None for s in states)  # never a terminal state: there is something to propose
@@ -44,10 +49,7 @@ def test_the_decision_set_is_fixed_and_scores_a_guide_by_what_its_proposal_does(
     states after guided steps; the heuristic makes progress where the random guide does not, and the mixture at
     q = 0 is the random guide decision for decision."""
     mod = _module()
-    env = PushGraspEnv(config=yaml.safe_load(mod.TRAINING_ENV.read_text()))
-    first = [(lv, json.dumps(ab, sort_keys=True, default=str)) for lv, ab in mod.decision_states(env, 4, seed=0)]
-    again = [(lv, json.dumps(ab, sort_keys=True, default=str)) for lv, ab in mod.decision_states(env, 4, seed=7)]
-    env.close()
+    first, again = _twice(mod, mod.decision_states, (0, 7))  # the set is fixed: the seed does not move it
     assert first == again and [lv for lv, _ in first] == ["low"] * 4 + ["medium"] * 4 + ["high"] * 4
     assert sum(len(json.loads(a)["last_actions"]) > 0 for _, a in first) >= 3  # guided steps before some decisions
     scored = {name: mod.evaluate(name, mod.proposer_config(name, None), 10, 0, tmp_path, "decisions")
