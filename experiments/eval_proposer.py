@@ -47,6 +47,7 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+from prompted_explore.core.cpu_share import busy_job
 from prompted_explore.envs.env import PushGraspEnv
 from prompted_explore.envs.scene import LEVELS
 from prompted_explore.guidance.factory import build_proposer, load_proposer_config
@@ -251,7 +252,7 @@ def main() -> int:
     args.out.mkdir(parents=True, exist_ok=True)
     t0 = time.time()
     results, all_rows = {}, []
-    with tempfile.TemporaryDirectory() as tmp:
+    with tempfile.TemporaryDirectory() as tmp, busy_job():  # a job: a training run beside it leaves it a core
         for name in args.proposers:
             for scene_set in args.scenes:
                 summary, rows = evaluate(name, proposer_config(name, args.api_base), args.per_level, args.seed,

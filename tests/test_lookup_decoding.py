@@ -150,6 +150,26 @@ def test_the_thread_count_changes_no_logits(chats):
     assert got[1] == got[2]
 
 
+def test_switching_threads_between_calls_changes_no_answer(chats):
+    """A sweep's LLM job takes a freed core from its next call on (handler._fit_threads): one context whose thread
+    count changes between calls, each call reusing a KV prefix computed at the other count, answers bit for bit
+    (first-pass logits too) as one that stays at one thread."""
+    from prompted_explore.guidance.embedded.model import set_threads
+
+    model = load_llama(model_path(), 2048, 1, 0)
+    gen = LookupGenerator(model)
+    gen.keep_first_logits = True
+    fixed = [_ask(gen, chat) for chat in chats[:4]]
+    gen.invalidate()
+    switched = []
+    for i, chat in enumerate(chats[:4]):
+        set_threads(model, 2 - i % 2)
+        switched.append(_ask(gen, chat))
+    assert model.n_threads == model.n_threads_batch == 1
+    model.close()
+    assert switched == fixed
+
+
 def test_a_batching_dependent_build_is_refused(monkeypatch):
     from prompted_explore.guidance.embedded import model
 

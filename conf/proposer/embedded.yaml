@@ -17,7 +17,7 @@ max_calls: null            # call budget per run (null: unlimited)
 max_cost_usd: null         # cost budget per run
 cache: true                # SQLite proposal cache under the run's output folder
 embedded:
-  n_threads: auto          # the run's CPU share: every core for a lone run, cores / jobs in a sweep job (core/cpu_share); answers do not depend on it (docs/reproducibility.md); tag embedded_threads
+  n_threads: auto          # the cores the machine's other jobs leave, call by call (core/cpu_share): every core alone, cores / running jobs beside others; answers do not depend on it (docs/reproducibility.md); threads per call in proposals.jsonl
   n_ctx: 2048
   prompt_lookup: true
   pruned_vocab: true       # greedy answers from a copy whose vocabulary keeps only our prompts' tokens (guidance/embedded/pruned_vocab.py)

@@ -49,6 +49,7 @@ class Completion:
     tokens_out: int
     cost: float
     latency_s: float
+    threads: int | None = None  # the CPU threads an in-process model answered on (the embedded provider says)
 
 
 @dataclass
@@ -151,4 +152,5 @@ class LiteLLMBackend:
             cost = float(lt.completion_cost(completion_response=resp) or 0.0)
         except Exception:  # noqa: BLE001 - unknown models have no price: count them as free
             cost = 0.0
-        return Completion(text, t_in, t_out, cost, latency)
+        threads = (getattr(resp, "_hidden_params", None) or {}).get("embedded_threads")
+        return Completion(text, t_in, t_out, cost, latency, threads)

@@ -40,6 +40,7 @@ class Proposal:
     tokens_out: int = 0
     cost_usd: float = 0.0
     cache_hit: bool = False
+    threads: int | None = None  # the CPU threads an in-process model answered on (None: an API, a cache hit, no model)
 
     def record(self) -> dict:
         d = asdict(self)
@@ -203,7 +204,7 @@ class LLMProposer(BaseProposer):
         key = cache_key(self.backend.model, messages, {**self.backend.sampling(), "template": self.template.id, **self.cache_scope})
         hit = self.cache.get(key) if self.cache is not None else None
         if hit is not None:
-            text, t_in, t_out, cost, latency = hit["text"], hit["tokens_in"], hit["tokens_out"], 0.0, 0.0
+            text, t_in, t_out, cost, latency, threads = hit["text"], hit["tokens_in"], hit["tokens_out"], 0.0, 0.0, None
         else:
             over = self._over_budget()
             if over:
@@ -217,11 +218,12 @@ class LLMProposer(BaseProposer):
             except BackendError as err:
                 self.failures += 1
                 return self._finish(Proposal(None, False, f"backend: {err}", self.name, prompt_hash=phash), abstraction)
-            text, t_in, t_out, cost, latency = comp.text, comp.tokens_in, comp.tokens_out, comp.cost, comp.latency_s
+            text, t_in, t_out, cost, latency, threads = comp.text, comp.tokens_in, comp.tokens_out, comp.cost, comp.latency_s, comp.threads
             self.cost_usd += cost
             if self.cache is not None:
                 self.cache.put(key, self.backend.model, text, t_in, t_out, cost)
-        kw = dict(raw=text, prompt_hash=phash, latency_s=latency, tokens_in=t_in, tokens_out=t_out, cost_usd=cost, cache_hit=hit is not None)
+        kw = dict(raw=text, prompt_hash=phash, latency_s=latency, tokens_in=t_in, tokens_out=t_out, cost_usd=cost,
+                  cache_hit=hit is not None, threads=threads)
         try:
             prim = parse_answer(text)
         except ContractError as err:

@@ -22,7 +22,7 @@ from prompted_explore.agents.checkpoint import read_checkpoint, rewind_proposals
 from prompted_explore.agents.low_level_snapshot import PROPOSALS, find_snapshot, sac_phase_key
 from prompted_explore.agents.run_state import RunState
 from prompted_explore.core import cpu_pin
-from prompted_explore.core.cpu_share import thread_share
+from prompted_explore.core.cpu_share import busy_job, thread_share
 from prompted_explore.core.run_environment import TAG_PREFIX, as_tags, git_commit
 from prompted_explore.core.run_files import CHECKPOINT
 from prompted_explore.core.run_identity import (
@@ -133,9 +133,10 @@ def _set_aside_stale_records(out: Path) -> Path | None:
 
 
 def _embedded_threads(cfg: DictConfig) -> dict[str, str]:
-    """How many threads the embedded model of a guided run really gets (its share of the CPUs for auto, else its configured count capped at the
-    sweep job's CPU share, cpu_share.thread_share): the answers do not depend on it (measured, docs/
-    reproducibility.md), its speed does."""
+    """How many threads the embedded model of a guided run gets at its start (its share of the CPUs for auto, else
+    its configured count capped at that share, cpu_share.thread_share; the share follows the machine's other jobs
+    from call to call, and each call's count is in proposals.jsonl): the answers do not depend on it (measured,
+    docs/reproducibility.md), its speed does."""
     emb = cfg.proposer.get("embedded")
     if emb is None or not is_guided(cfg.guidance) or not str(cfg.proposer.get("model", "")).startswith("embedded/"):
         return {}
@@ -168,7 +169,8 @@ def open_run(cfg: DictConfig) -> Iterator[RunContext]:
     tags = {"method": cfg.method, "seed": str(cfg.seed), "git_commit": commit, "config_hash": config_hash(cfg)}
     if os.environ.get(PARENT_ENV) and resumed is None:
         tags["mlflow.parentRunId"] = os.environ[PARENT_ENV]  # a job of a sweep: child of its parent run
-    with recording(cfg, exp_id, resumed, tags) as rec:
+    # busy_job: while it runs, this run takes a core in every embedded model's share (core/cpu_share)
+    with busy_job(), recording(cfg, exp_id, resumed, tags) as rec:
         runtime = as_tags()
         if resumed is None:
             rec.record_start(cfg, {**runtime, **_embedded_threads(cfg)})

@@ -18,8 +18,6 @@ from typing import Any
 from hydra.experimental.callback import Callback
 from omegaconf import DictConfig
 
-from prompted_explore.core.cpu_share import CONCURRENT_JOBS_ENV
-
 PARENT_ENV = "PROMPTED_EXPLORE_PARENT_RUN_ID"
 FAILED_DIR = "failed_jobs"  # in the sweep folder: one file per failed job (its name and its error's first line)
 FAILED_TAG = "failed_job."  # on the parent run: the same, for jobs on machines that do not share the folder
@@ -97,9 +95,7 @@ class MLflowSweepCallback(Callback):
             "sweep": "true", "sweep_params": str(dict(sweep))})
         self.parent_id = run.info.run_id
         os.environ[PARENT_ENV] = self.parent_id
-        n_jobs = OmegaConf.select(config, "hydra.launcher.n_jobs")
-        if isinstance(n_jobs, int) and n_jobs > 1:  # local parallel jobs share the CPUs (embedded LLM threads)
-            os.environ[CONCURRENT_JOBS_ENV] = str(n_jobs)
+        # (the jobs' CPU shares need nothing from here: each running job notes itself, core/cpu_share.busy_job)
 
     def on_job_start(self, config: DictConfig, **kwargs: Any) -> None:
         """In the job's process, wherever it runs: the parent id this callback got at the sweep's start
@@ -124,7 +120,6 @@ class MLflowSweepCallback(Callback):
             failed = failed_jobs(config.hydra.sweep.dir, client.get_run(self.parent_id).data.tags)
             client.set_terminated(self.parent_id, status="FAILED" if failed else "FINISHED")
         os.environ.pop(PARENT_ENV, None)
-        os.environ.pop(CONCURRENT_JOBS_ENV, None)
         if failed:
             raise SweepFailed(f"{len(failed)} job(s) of the sweep failed (the others ran to their end):\n  "
                               + "\n  ".join(failed))

@@ -8,10 +8,11 @@ import threading
 import time
 from dataclasses import dataclass
 
+from prompted_explore.core.cpu_share import thread_share
 from prompted_explore.guidance.backends import import_litellm
 from prompted_explore.guidance.embedded import pruned_vocab
 from prompted_explore.guidance.embedded.lookup_decoding import KeyConstraint, LookupGenerator
-from prompted_explore.guidance.embedded.model import load_llama, model_path
+from prompted_explore.guidance.embedded.model import load_llama, model_path, set_threads
 from prompted_explore.guidance.embedded.pruned_vocab import OutsideVocabulary
 from prompted_explore.guidance.prompt import PromptTemplate, flatten
 
@@ -53,9 +54,18 @@ class EmbeddedLlama(CustomLLM):
         self._call_lock = threading.Lock()
         self.outside_vocab_calls = 0
         self.pruned_failed = False
+        self.last_threads: int | None = None  # the threads the last call ran on
 
     def _constraint(self) -> KeyConstraint | None:
         return KeyConstraint() if self.options.key_constraint else None
+
+    def _fit_threads(self, llm) -> None:
+        """This call's threads: the share of the CPUs the machine's other jobs leave now (``cpu_share``), so a
+        core that a sweep's other job frees is used from the next call on."""
+        want = thread_share(self.options.n_threads)
+        if llm.n_threads != want:
+            set_threads(llm, want)
+        self.last_threads = want
 
     def _load(self, path):
         o = self.options
@@ -84,6 +94,7 @@ class EmbeddedLlama(CustomLLM):
                             "model (slower) for the rest of this run", type(err).__name__, err)
             else:
                 try:
+                    self._fit_threads(generator.llm)
                     return generator.generate(prompt, max_tokens, stop="\n")
                 except OutsideVocabulary:
                     self.outside_vocab_calls += 1
@@ -91,7 +102,7 @@ class EmbeddedLlama(CustomLLM):
                         log.warning("embedded model: the prompt has tokens outside the pruned vocabulary; the "
                                     "full model answers such prompts (slower). Add the prompt's words to a "
                                     "template under conf/prompt/ or prompt.RENDERER_PHRASES to keep them fast.")
-        self._model()
+        self._fit_threads(self._model())
         return self._lookup.generate(prompt, max_tokens, stop="\n")
 
     def _grammar(self, schema: dict):
@@ -105,6 +116,7 @@ class EmbeddedLlama(CustomLLM):
     def _sampled(self, prompt: str, max_tokens: int, temperature: float, stops: list, grammar):
         """Sampling, other stops or a grammar: llama-cpp-python's own completion on the full model."""
         llm = self._model()
+        self._fit_threads(llm)
         self._lookup.invalidate()  # llama-cpp-python manages the KV cache on this path
         llm.reset()
         out = llm.create_completion(prompt, max_tokens=max_tokens, temperature=temperature, stop=stops or None,
@@ -139,6 +151,7 @@ class EmbeddedLlama(CustomLLM):
             total_tokens=usage["total_tokens"],
         )
         model_response._hidden_params["embedded_latency_s"] = elapsed
+        model_response._hidden_params["embedded_threads"] = self.last_threads
         return model_response
 
     def close(self) -> None:

@@ -80,6 +80,15 @@ def quiet_llama_log() -> None:
     llama_cpp.llama_log_set(callback, ctypes.c_void_p(0))
 
 
+def set_threads(llm, n_threads: int) -> None:
+    """Run ``llm``'s next passes on ``n_threads`` threads (generation and batches alike). Its KV cache stays: a
+    token's keys, values and logits are the same at any thread count on the batch-invariant build (tested)."""
+    import llama_cpp
+
+    llama_cpp.llama_set_n_threads(llm._ctx.ctx, n_threads, n_threads)
+    llm.n_threads = llm.n_threads_batch = n_threads
+
+
 def load_llama(path: Path, n_ctx: int, n_threads: int | str, seed: int):
     """A llama context on ``path`` with this job's share of the CPUs (``cpu_share.thread_share``), on a
     build and in a process whose logits do not depend on batching (``batch_invariant``)."""
