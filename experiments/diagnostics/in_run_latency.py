@@ -174,6 +174,25 @@ def write_calls_csv(out: Path) -> None:
             w.writerow([i, r["t_s"], r["tokens_in"], r["reused"], r["dynamic"], r["passes"], r["rows"], r["backend_s"], *times])
 
 
+def cost_model(rows: list[dict]) -> dict:
+    """Least squares of a call's on-CPU seconds on what it computed: per call, per dynamic token, per forward pass
+    and per logits row (replay_alone: nothing beside, so the CPU time is the work's)."""
+    import numpy as np
+
+    x = np.array([[1.0, r["dynamic"], r["passes"], r["rows"]] for r in rows])
+    y = np.array([r["cpu_s"] for r in rows])
+    coef, *_ = np.linalg.lstsq(x, y, rcond=None)
+    pred = x @ coef
+    return {"per_call_s": round(float(coef[0]), 4), "per_dynamic_token_s": round(float(coef[1]), 5),
+            "per_pass_s": round(float(coef[2]), 4), "per_row_s": round(float(coef[3]), 5),
+            "median_abs_error": round(float(np.median(np.abs(pred - y) / y)), 3)}
+
+
+def predict(model: dict, row: dict) -> float:
+    return (model["per_call_s"] + model["per_dynamic_token_s"] * row["dynamic"] + model["per_pass_s"] * row["passes"]
+            + model["per_row_s"] * row["rows"])
+
+
 def account(out: Path) -> dict:
     rows = traces(out)
     n = min(len(r) for r in rows.values())
@@ -184,7 +203,12 @@ def account(out: Path) -> dict:
                            ("replay_alone", "replay_alone_2t")) if a in rows and b in rows}
     same_work = all(x["passes"] == y["passes"] and x["dynamic"] == y["dynamic"] for r in rows.values()
                     for x, y in zip(rows["in_run"], r, strict=False))
-    return {"calls": n, "phases": summary, "paired_ratios": ratios, "same_work_in_every_phase": same_work}
+    acc = {"calls": n, "phases": summary, "paired_ratios": ratios, "same_work_in_every_phase": same_work}
+    if "replay_alone" in rows:
+        model = cost_model(rows["replay_alone"][1:])  # the first call evaluates the whole prompt: its own case
+        acc["cost_model_1_thread"] = model
+        acc["in_run_median_predicted_s"] = round(statistics.median(predict(model, r) for r in rows["in_run"][1:]), 4)
+    return acc
 
 
 def table(acc: dict) -> str:
@@ -196,6 +220,12 @@ def table(acc: dict) -> str:
     lines += ["", "| paired (same call) | wall ratio, median | on-CPU ratio, median |", "|---|---|---|"]
     lines += [f"| {k} | {v['wall']} | {v['cpu']} |" for k, v in acc["paired_ratios"].items()]
     lines += ["", f"same dynamic tokens and passes in every phase: {acc['same_work_in_every_phase']}"]
+    if "cost_model_1_thread" in acc:
+        m = acc["cost_model_1_thread"]
+        lines += ["", f"cost model (replay_alone, on-CPU s = a + b dynamic + c passes + d rows): a {m['per_call_s']} s, "
+                  f"b {m['per_dynamic_token_s'] * 1000:.2f} ms/token, c {m['per_pass_s'] * 1000:.1f} ms/pass, "
+                  f"d {m['per_row_s'] * 1000:.2f} ms/row; median error {m['median_abs_error']:.1%}; in-run median "
+                  f"predicted {acc['in_run_median_predicted_s']} s against {acc['phases']['in_run']['wall_s']} s measured"]
     return "\n".join(lines)
 
 
@@ -209,7 +239,10 @@ def main() -> None:
     ap.add_argument("--calls", type=int, default=900)
     ap.add_argument("--phases", nargs="+", default=list(PHASES), choices=PHASES)
     ap.add_argument("--out", type=Path, default=ROOT / "experiments" / "results" / "proposer" / "in_run_latency")
+    ap.add_argument("--account-only", action="store_true", help="only the accounting, from DIR/traces/")
     args = ap.parse_args()
+    if args.account_only:
+        args.phases = []
     args.out.mkdir(parents=True, exist_ok=True)
     t0 = time.time()
     with tempfile.TemporaryDirectory(prefix="in_run_latency_") as tmp:
@@ -223,8 +256,9 @@ def main() -> None:
     write_calls_csv(args.out)
     (args.out / "accounting.json").write_text(json.dumps(acc, indent=1) + "\n")
     (args.out / "accounting.md").write_text(table(acc) + "\n")
-    write_meta(args.out, "python experiments/diagnostics/in_run_latency.py " + " ".join(sys.argv[1:]), ROOT,
-               wall_time_s=round(time.time() - t0, 1), calls=acc["calls"], seed=args.seed)
+    if not args.account_only:
+        write_meta(args.out, "python experiments/diagnostics/in_run_latency.py " + " ".join(sys.argv[1:]), ROOT,
+                   wall_time_s=round(time.time() - t0, 1), calls=acc["calls"], seed=args.seed)
     print(table(acc))
 
 
