@@ -107,7 +107,7 @@ def test_a_forked_child_leaves_its_parents_note(jobs):
 
 def test_the_embedded_model_takes_a_freed_core_from_its_next_call(jobs, env, monkeypatch):
     """The real model in a 2-CPU share: one thread while another job runs, two from the call after it ends, and
-    each call's count in its proposal record; the answers are the same (the thread count changes no logits)."""
+    the answers the same (the thread count changes no logits)."""
     from prompted_explore.guidance.embedded import make_handler
     from prompted_explore.guidance.prompt import PromptTemplate, flatten
 
