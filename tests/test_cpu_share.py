@@ -150,3 +150,14 @@ def test_each_proposal_records_the_threads_it_was_answered_on(jobs, env, tmp_pat
     prop.close()
     records = [json.loads(line) for line in (tmp_path / "proposals.jsonl").read_text().splitlines()]
     assert [r["threads"] for r in records] == [1, None]
+
+
+def test_a_jobs_folder_that_cannot_be_made_warns_and_the_run_goes_on(tmp_path, monkeypatch, caplog):
+    blocker = tmp_path / "a_file"
+    blocker.write_text("not a folder")
+    monkeypatch.setenv(JOBS_DIR_ENV, str(blocker / "jobs"))
+    monkeypatch.delenv(CONCURRENT_JOBS_ENV, raising=False)
+    monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {0, 1})
+    with caplog.at_level("WARNING"), busy_job():
+        assert thread_share("auto") == 2  # this process alone
+    assert "cannot note this job" in caplog.text

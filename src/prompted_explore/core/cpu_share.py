@@ -14,6 +14,7 @@ the model to one thread). Nothing here imports the layers that use it (the embed
 from __future__ import annotations
 
 import atexit
+import logging
 import os
 import tempfile
 import threading
@@ -23,6 +24,7 @@ from pathlib import Path
 
 CONCURRENT_JOBS_ENV = "PROMPTED_EXPLORE_CONCURRENT_JOBS"  # a fixed count of jobs sharing the CPUs (unset: the live notes)
 JOBS_DIR_ENV = "PROMPTED_EXPLORE_JOBS_DIR"  # where the notes live (unset: <tempdir>/prompted-explore-jobs-<uid>)
+log = logging.getLogger(__name__)
 _held = {"depth": 0, "note": None, "pid": None}
 _lock = threading.Lock()
 
@@ -88,11 +90,15 @@ def busy_job() -> Iterator[None]:
         _held["depth"] += 1
         if _held["note"] is None:
             folder = jobs_dir()
-            folder.mkdir(parents=True, exist_ok=True)
             pid = os.getpid()
             note = folder / f"{pid}-{_start_time(pid) or ''}"
-            note.touch()
-            _held["note"], _held["pid"] = note, pid
+            try:
+                folder.mkdir(parents=True, exist_ok=True)
+                note.touch()
+            except OSError as err:  # a read-only or odd temp dir: the run goes on, unseen by other jobs' shares
+                log.warning("cannot note this job in %s (%s): other jobs' embedded models will not count it", folder, err)
+            else:
+                _held["note"], _held["pid"] = note, pid
     try:
         yield
     finally:
