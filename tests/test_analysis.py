@@ -263,6 +263,17 @@ def test_reproduce_runs_only_what_is_missing(tmp_path, monkeypatch):
                            "--out", str(again), *tiny]) == 0
     for name in ("table1.md", "table1.csv", "runs.csv", "summary.md"):
         assert (again / name).read_bytes() == (out / name).read_bytes(), name
+    # a fresh clone's empty store: the folder's kept runs are loaded and count as done, nothing is relaunched, and
+    # keeping them again names the original run under its own id without a second record
+    first_id = str(runs_csv["run_id"].iloc[0])
+    fresh = [a if not a.startswith("sqlite:") else f"sqlite:///{tmp_path}/fresh.db" for a in args]
+    assert reproduce.main(fresh) == 0
+    assert launched == [[("sac_shaping", 0, ())]]
+    assert reproduce.main([*fresh, "--build-only", "--record"]) == 0
+    assert len(list((out / "records").glob("*.json"))) == 1
+    from prompted_explore.tracking.run_records import manifest_ids
+
+    assert manifest_ids(out / "records.txt") == [first_id]
 
 
 def test_reproduce_plans_every_part():

@@ -4,3 +4,5 @@ defaults:
   - override /guidance: window
   - override /shaping: push_first
   - override /proposer: mixture
+# the guide's quality is in the run's name and folder: runs of one seed at several q never share a checkpoint
+run_name: ${method}__q${proposer.q}__seed${seed}

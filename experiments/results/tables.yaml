@@ -70,3 +70,7 @@ numeric_domain:
     - >-
       analysis.stats --runs-csv {out}/runs.csv --out {out} --pairs llm_sac_shaping:sac_shaping
       llm_sac_ppo_gate:sac_shaping
+guide_quality/curve:
+  records: guide_quality/curve/records.txt
+  steps:
+    - campaign.reproduce --profile paper --parts guide_quality --llm-build any --records {records} --out {out}

@@ -40,3 +40,14 @@ def window_t_guides(budget: str) -> list[int]:
     guided runs every part shares)."""
     default = budget_t_guide(budget)
     return [t for t in (int(v) for v in sweep_params("t_guide_seeds")["guidance.t_guide"]) if t not in (0, default)]
+
+
+def guide_quality_grid() -> dict:
+    """The guide-quality study (conf/sweep/guide_quality.yaml, issue 46): its guide, seeds, qualities q and the
+    overrides every run of it shares (the held-out evaluation set); its unguided pairs run on the same seeds."""
+    params = sweep_params("guide_quality")
+    fixed = {k: v[0] for k, v in params.items() if k not in ("+experiment", "seed", "proposer.q")}
+    if any(len(params[k]) != 1 for k in fixed):
+        raise ValueError("conf/sweep/guide_quality.yaml: only experiment, seed and proposer.q may take several values")
+    return {"guide": params["+experiment"][0], "seeds": [int(s) for s in params["seed"]],
+            "q": [str(q) for q in params["proposer.q"]], "fixed": tuple(f"{k}={v}" for k, v in fixed.items())}

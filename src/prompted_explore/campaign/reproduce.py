@@ -56,7 +56,13 @@ from prompted_explore.analysis.table import (
     write_table,
 )
 from prompted_explore.analysis.window_claims import tests_markdown, window_tests
-from prompted_explore.campaign.grids import WINDOW_GUIDES, paper_seeds, table_methods, window_t_guides
+from prompted_explore.campaign.grids import (
+    WINDOW_GUIDES,
+    guide_quality_grid,
+    paper_seeds,
+    table_methods,
+    window_t_guides,
+)
 from prompted_explore.campaign.llm_build import CHOICES as LLM_BUILDS
 from prompted_explore.campaign.llm_build import counted_runs
 from prompted_explore.campaign.numeric_domain import CHOICES as NUMERIC_DOMAINS
@@ -68,10 +74,13 @@ from prompted_explore.run.config_compose import compose_train
 from prompted_explore.tracking.mlflow_store import configured_tracking_uri, masked_uri
 
 REFERENCE_RUNS = ROOT / "experiments" / "results" / "reference_policies" / "reference_runs.csv"
-PARTS = ("table", "ablation", "window")
+PARTS = ("table", "ablation", "window", "guide_quality")
+GUIDE_QUALITY = guide_quality_grid()
 PROFILES = {  # the paper profile's grid is the sweep files' (experiments.grids); quick is one seed, one window
-    "paper": {"budget": "paper", "seeds": paper_seeds(), "t_guide": window_t_guides("paper"), "guides": list(WINDOW_GUIDES)},
-    "quick": {"budget": "quick", "seeds": [0], "t_guide": [1000], "guides": list(WINDOW_GUIDES)},
+    "paper": {"budget": "paper", "seeds": paper_seeds(), "t_guide": window_t_guides("paper"), "guides": list(WINDOW_GUIDES),
+              "quality_seeds": GUIDE_QUALITY["seeds"]},
+    "quick": {"budget": "quick", "seeds": [0], "t_guide": [1000], "guides": list(WINDOW_GUIDES),
+              "quality_seeds": GUIDE_QUALITY["seeds"][:1]},
 }
 THRESHOLDS = (0.5, 0.7, 0.9)  # the steps-to-success columns runs.csv always carries
 Job = tuple[str, int, tuple[str, ...]]  # (method, seed, extra overrides)
@@ -89,6 +98,10 @@ def planned_jobs(profile: dict, parts: list[str]) -> dict[str, list[Job]]:
         guides = profile["guides"]
         jobs["window"] = [(m, s, ()) for m in ("sac_shaping", *guides) for s in seeds] + [
             (g, s, (f"guidance.t_guide={t}",)) for g in guides for t in profile["t_guide"] for s in seeds]
+    if "guide_quality" in parts:  # its own fresh seeds and evaluation set: the unguided pairs first, then the guide
+        fixed, qs = GUIDE_QUALITY["fixed"], GUIDE_QUALITY["q"]
+        jobs["guide_quality"] = [("sac_shaping", s, fixed) for s in profile["quality_seeds"]] + [
+            (GUIDE_QUALITY["guide"], s, (*fixed, f"proposer.q={q}")) for s in profile["quality_seeds"] for q in qs]
     return jobs
 
 
@@ -138,21 +151,47 @@ def launch_order(methods: list[str]) -> list[str]:
     return sorted(methods, key=lambda m: LAUNCH_AFTER.get(m) in methods)
 
 
-def launch(missing: list[Job], profile: dict, extra: list[str], tracking_uri: str, n_jobs: int,
-           runs_dir: Path = ROOT / "outputs" / "reproduce", launcher: str = "joblib") -> None:
-    """One Hydra joblib multirun per set of extra overrides: methods x seeds run side by side,
-    ``n_jobs`` at a time (methods missing the same seeds share a multirun); ``launcher``: any Hydra launcher the
-    project configures (joblib, basic, submitit_local, ray, submitit_slurm: docs/cluster.md)."""
+# override keys whose value is in the run's name (conf/experiment/mixture_sac_shaping.yaml: run_name), so runs that
+# differ only in them share one multirun and one folder, whatever subset of their values is still missing
+NAMED_KEYS = ("proposer.q",)
+
+
+def launch_groups(missing: list[Job]) -> list[tuple[list[str], tuple[int, ...], tuple[str, ...], str]]:
+    """The multiruns that launch ``missing``: (methods, seeds, overrides, folder name). Methods missing the same
+    seeds under the same overrides share one; overrides that differ only in a NAMED_KEYS value are swept together
+    (``proposer.q=0,0.5``), the seed varying slowest, so the two lanes stay busy across qualities."""
     seeds_of: dict[tuple[tuple[str, ...], str], list[int]] = {}
     for method, seed, over in missing:
         seeds_of.setdefault((over, method), []).append(seed)
     groups: dict[tuple[tuple[str, ...], tuple[int, ...]], list[str]] = {}
     for (over, method), seeds in seeds_of.items():
         groups.setdefault((over, tuple(sorted(seeds))), []).append(method)
+    swept: dict[tuple, list[str]] = {}  # (methods, seeds, overrides without the named keys) -> named overrides
     for (over, seeds), methods in groups.items():
+        plain = tuple(o for o in over if o.split("=", 1)[0] not in NAMED_KEYS)
+        named = swept.setdefault((tuple(methods), seeds, plain), [])
+        named.extend(o for o in over if o.split("=", 1)[0] in NAMED_KEYS and o not in named)
+    out = []
+    for (methods, seeds, plain), named in swept.items():
+        values: dict[str, list[str]] = {}
+        for o in named:
+            key, value = o.split("=", 1)
+            values.setdefault(key, []).append(value)
+        over = (*plain, *(f"{k}={','.join(v)}" for k, v in values.items()))
+        folder = "_".join([*(o.replace("=", "-") for o in plain), *values]) or "default"
+        out.append((list(methods), seeds, over, folder))
+    return out
+
+
+def launch(missing: list[Job], profile: dict, extra: list[str], tracking_uri: str, n_jobs: int,
+           runs_dir: Path = ROOT / "outputs" / "reproduce", launcher: str = "joblib") -> None:
+    """One Hydra multirun per group of ``launch_groups``: methods x seeds (x named overrides) run side by side,
+    ``n_jobs`` at a time; ``launcher``: any Hydra launcher the project configures (joblib, basic, submitit_local,
+    ray, submitit_slurm: docs/cluster.md)."""
+    for methods, seeds, over, folder in launch_groups(missing):
         # a stable directory per profile and override set, and resume=auto: a reproduction killed midway
         # continues each unfinished run from its last checkpoint when launched again
-        sweep_dir = Path(runs_dir) / profile["budget"] / ("_".join(over).replace("=", "-") or "default")
+        sweep_dir = Path(runs_dir) / profile["budget"] / folder
         cmd = [sys.executable, "-m", "prompted_explore.train", "-m", f"experiment={','.join(launch_order(methods))}",
                f"seed={','.join(map(str, seeds))}", f"budget={profile['budget']}", *over, f"hydra/launcher={launcher}",
                *([f"hydra.launcher.n_jobs={n_jobs}"] if launcher == "joblib" else []),
@@ -263,6 +302,9 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
         tests = write_window_tests(runs_table(part("window"), curves), jobs["window"], out)
         sections += ["## Guidance window", "", window_markdown(w), "",
                      "![guidance window](guidance_window.png)", "", tests, ""]
+    if "guide_quality" in jobs:
+        sections += ["## How good must a guide be? (issue 46)", "", write_quality_part(part("guide_quality"), curves,
+                                                                                    jobs["guide_quality"], out), ""]
     if len(every):  # the grasp-bias diagnosis over every method present (sparse rows come with the ablation)
         g = grasp_bias_at_default_window(every)
         written["grasp_bias"] = write_grasp_bias(g, out)
@@ -274,6 +316,16 @@ def build_outputs(tracking_uri: str, experiment: str, jobs: dict[str, list[Job]]
     return written
 
 
+def write_quality_part(runs: pd.DataFrame, curves: pd.DataFrame, quality_jobs: list[Job], out: Path) -> str:
+    """The guide-quality curve, its registered tests and the guides placed on it (analysis.guide_quality)."""
+    from prompted_explore.analysis.guide_quality import write_guide_quality
+
+    if runs.empty:
+        return "No run of this part has finished yet."
+    budget = float(pd.to_numeric(runs["params.budget.total_steps"]).max())
+    return write_guide_quality(runs_table(runs, curves), out, budget, len({s for _, s, _ in quality_jobs}))
+
+
 def runs_table(every: pd.DataFrame, curves: pd.DataFrame) -> pd.DataFrame:
     """runs.csv: per counted run its identity, final metrics, steps to each threshold (empty where never reached),
     the curve columns and its numeric domain. Columns in a fixed order (identity first, then the metrics by name):
@@ -281,6 +333,8 @@ def runs_table(every: pd.DataFrame, curves: pd.DataFrame) -> pd.DataFrame:
     identity = ["run_id", "start_time", "end_time", "tags.method", "tags.seed", "tags.config_hash",
                 "params.guidance.t_guide"]
     metrics = sorted(c for c in every.columns if c.startswith(("metrics.final/", "metrics.time_to_success/")))
+    if "params.proposer.q" in every and every["params.proposer.q"].notna().any():  # the mixture's quality
+        identity.append("params.proposer.q")
     keep = [c for c in identity if c in every.columns] + metrics
     table = every[keep].assign(numeric_domain=run_domains(every))
     for thr in THRESHOLDS:
@@ -344,17 +398,34 @@ def record_runs(tracking_uri: str, experiment: str, planned: dict[Job, str], out
                 numeric: str, pool: Path | None = None) -> Path:
     """Keep the counted planned runs as run records (``tracking.run_records``: into ``pool``, default
     experiments/results/records/) and name them in ``out``/records.txt, the manifest ``make tables`` reads."""
-    from prompted_explore.tracking.run_records import default_pool, export_runs
+    from prompted_explore.tracking.run_records import SOURCE_TAG, default_pool, export_runs
 
     runs = stored_runs(tracking_uri, experiment, llm_build, numeric).drop_duplicates("tags.config_hash", keep="first")
     runs = runs[runs["tags.config_hash"].isin(set(planned.values()))] if "tags.config_hash" in runs else runs.iloc[0:0]
+    source = runs[f"tags.{SOURCE_TAG}"] if f"tags.{SOURCE_TAG}" in runs else pd.Series(None, index=runs.index)
+    kept = source.notna()  # loaded from a record (continue_from_records): the record exists, under its own id
     pool = pool or default_pool(out / "records.txt")
-    export_runs(tracking_uri, pool, experiment, list(runs["run_id"]))
-    lines = [f"{r.run_id}  # {r['tags.method']}  seed {r['tags.seed']}" for _, r in runs.iterrows()]
+    export_runs(tracking_uri, pool, experiment, list(runs.loc[~kept, "run_id"]))
+    ids = source.where(kept, runs["run_id"])
+    lines = [f"{i}  # {r['tags.method']}  seed {r['tags.seed']}" for i, (_, r) in zip(ids, runs.iterrows())]
     (out / "records.txt").write_text("# the runs behind this folder's tables; their records in the records/ pool\n"
                                      + "".join(line + "\n" for line in sorted(lines)))
     print(f"{len(lines)} run record(s) in {pool}; manifest {out / 'records.txt'} (git add both)", flush=True)
     return out / "records.txt"
+
+
+def continue_from_records(manifest: Path, tracking_uri: str, experiment: str) -> int:
+    """Load the runs a results folder already keeps (its records.txt) into the store, so they count as done: a
+    campaign continued on a fresh clone, whose store is empty, launches only the runs not yet kept. Returns how
+    many were loaded (a record already in the store, or its own run, is skipped)."""
+    from prompted_explore.tracking.run_records import import_records, load_records
+
+    if not manifest.is_file():
+        return 0
+    loaded = import_records(load_records(manifest), tracking_uri, experiment)
+    if loaded:
+        print(f"{loaded} kept run(s) of {manifest} loaded into the store: they count as done", flush=True)
+    return loaded
 
 
 def main(argv=None) -> int:
@@ -396,8 +467,9 @@ def main(argv=None) -> int:
     ap.add_argument("overrides", nargs="*", help="extra Hydra overrides applied to every run (part of its identity)")
     args = ap.parse_args(argv)
     profile = dict(PROFILES[args.profile])
-    if args.seeds is not None:
+    if args.seeds is not None:  # the guide-quality part has seeds of its own: --seeds picks among them there
         profile["seeds"] = sorted(set(args.seeds))
+        profile["quality_seeds"] = [s for s in profile["quality_seeds"] if s in args.seeds] or profile["seeds"]
     if args.guides is not None:
         profile["guides"] = list(args.guides)
     if args.records is not None:  # committed run records: read-only, nothing is launched into them
@@ -406,6 +478,9 @@ def main(argv=None) -> int:
         from prompted_explore.tracking.mlflow_store import prepare_store
 
         prepare_store(args.tracking_uri, args.experiment)
+    out = args.out or ROOT / "experiments" / "results" / args.profile
+    if args.records is None:
+        continue_from_records(out / "records.txt", args.tracking_uri, args.experiment)
     jobs = planned_jobs(profile, args.parts)
     planned = planned_hashes(profile, [j for js in jobs.values() for j in js], args.overrides)
     missing = missing_runs(args.tracking_uri, args.experiment, planned, args.llm_build, args.numeric_domain)
@@ -417,12 +492,12 @@ def main(argv=None) -> int:
         print(estimate_wall_time(missing, profile["budget"], args.n_jobs, record_seconds()), flush=True)
         launch(missing, profile, args.overrides, args.tracking_uri, args.n_jobs, args.runs_dir, args.launcher)
         print(f"launched runs done: {(time.time() - t0) / 3600:.2f} h wall time", flush=True)
-    out = args.out or ROOT / "experiments" / "results" / args.profile
     build_outputs(args.tracking_uri, args.experiment, jobs, planned, out, f"{args.profile} profile",
                   references=references_for(args.reference_runs, profile, args.overrides), llm_build=args.llm_build,
                   numeric=args.numeric_domain)
     write_meta(out, "python -m prompted_explore.campaign.reproduce " + masked_uri(" ".join(argv if argv is not None else sys.argv[1:])),
-               ROOT, profile=args.profile, parts=args.parts, seeds=profile["seeds"], planned_runs=len(planned),
+               ROOT, profile=args.profile, parts=args.parts,
+               seeds=sorted({s for js in jobs.values() for _, s, _ in js}), planned_runs=len(planned),
                launched=[] if args.build_only else [list(m) for m in missing],
                missing=[list(m) for m in missing] if args.build_only else [], wall_time_s=round(time.time() - t0, 1))
     if args.record and args.records is None:

@@ -230,8 +230,8 @@ SOURCE_TAG = "record.run_id"  # an imported run's tag: the id of the run its rec
 def import_records(records: list[dict], tracking_uri: str, experiment: str = "prompted-explore") -> int:
     """Load records into a store as FINISHED runs (``make mlflow-ui RECORDS=...``: the dashboard over the committed
     runs): tags, params, every metric's last value and the kept curves (HISTORY_PREFIXES) at their steps, the
-    original start and end times; tagged ``SOURCE_TAG``. A record already imported (by that tag) is skipped, so a
-    second call adds nothing. Returns how many runs were created."""
+    original start and end times; tagged ``SOURCE_TAG``. A record already imported (by that tag), or whose run is in
+    the store itself, is skipped, so a second call adds nothing. Returns how many runs were created."""
     from mlflow.entities import Metric, Param
 
     from prompted_explore.tracking.mlflow_store import import_mlflow
@@ -239,7 +239,8 @@ def import_records(records: list[dict], tracking_uri: str, experiment: str = "pr
     client = import_mlflow().MlflowClient(tracking_uri=tracking_uri)
     exp = client.get_experiment_by_name(experiment)
     exp_id = exp.experiment_id if exp else client.create_experiment(experiment)
-    have = {r.data.tags.get(SOURCE_TAG) for r in client.search_runs([exp_id], max_results=50000)}
+    stored = client.search_runs([exp_id], max_results=50000)  # a record's own run, or one imported from it, is there
+    have = {r.data.tags.get(SOURCE_TAG) for r in stored} | {r.info.run_id for r in stored}
     created = 0
     for record in records:
         if record["run_id"] in have:
