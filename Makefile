@@ -100,7 +100,7 @@ table: $(STAMP) ## Table I (mean, 95 % CI, seeds, paper figures) from TRACKING_U
 	$(PY) -m prompted_explore.analysis.table --tracking-uri '$(TRACKING_URI)' --out outputs/results
 
 OUT ?= outputs/tables
-tables: $(STAMP) ## rebuild every results folder's tables and figures from the committed run records into OUT/<folder> (35-60 min on 2 busy cores, most of it paired bootstrap statistics), checked against the committed .md/.csv
+tables: $(STAMP) ## rebuild every results folder's tables and figures from the committed run records into OUT/<folder> (~3 min on 2 busy cores), checked against the committed .md/.csv
 	$(PY) -m prompted_explore.campaign.tables --out $(OUT) --check $(ARGS)
 
 record: $(STAMP) ## keep finished runs: their run records into experiments/results/records and one git commit (RUN="<id> ..."; default every FINISHED run of TRACKING_URI)

@@ -31,6 +31,25 @@ def test_iqm_drops_the_outer_quartiles_and_its_interval_is_reproducible():
     assert (np.random.get_state()[1] == before).all()  # noqa: NPY002  and the caller's global stream is left where it was
 
 
+@pytest.mark.parametrize("x, y", [
+    (np.array([0.61, 0.7, 0.65, 0.8, 0.72]), np.array([0.5, 0.55, 0.6, 0.62, 0.58])),  # paired seeds, one size
+    (np.array([0.6, 0.7, 0.7, 0.9]), np.array([0.7, 0.7, 0.65, 0.95, 0.6, 0.7, 0.8])),  # ties, unequal sizes
+    (np.array([5200.0, 30000.0, 11000.0, 30000.0, 8000.0]), np.full(5, 30000.0)),  # censored steps
+    (np.array([0.8]), np.array([0.75, 0.9])),  # one run
+    (np.linspace(0.1, 0.9, 15), np.linspace(0.2, 0.8, 15)[::-1]),  # 15 runs: numpy's pairwise sums kick in
+])
+def test_the_vectorised_bootstrap_equals_rliables_bit_for_bit(x, y):
+    """The fast intervals are rliable's own: the same resamples from the same seeded stream, the same statistic,
+    arch's percentiles — equal as floats, not approximately (make tables stays byte-equal to its records)."""
+    for seed in (0, 3):
+        assert stats.iqm_interval(x, 500, seed) == stats.rliable_iqm_interval(x, 500, seed)
+        assert stats.iqm_interval(y, 500, seed) == stats.rliable_iqm_interval(y, 500, seed)
+        assert (stats.probability_of_improvement(x, y, 500, seed)
+                == stats.rliable_probability_of_improvement(x, y, 500, seed))
+    first, other = stats.bootstrap_indices((len(x),), 50, 0)[0], stats.bootstrap_indices((len(x),), 50, 1)[0]
+    assert len(x) == 1 or not np.array_equal(first, other)  # the seed is used
+
+
 def test_intervals_raise_no_deprecation_of_arch():
     """arch 7 deprecates the random_state rliable forwards (a FutureWarning on every interval); none is passed."""
     x, y = np.array([0.6, 0.7, 0.8, 0.9]), np.array([0.5, 0.7, 0.65, 0.95])

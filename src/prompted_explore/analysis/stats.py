@@ -71,8 +71,69 @@ def _seeded_numpy_global(seed: int) -> Iterator[None]:
         np.random.set_state(state)  # noqa: NPY002
 
 
+CONFIDENCE = 0.95
+_ALPHA = (1.0 - CONFIDENCE) / 2  # arch's two-sided percentile interval, computed as arch computes it
+PERCENTILES = [100 * _ALPHA, 100 * (1.0 - _ALPHA)]
+
+
+def bootstrap_indices(sizes: tuple[int, ...], reps: int, seed: int = BOOTSTRAP_SEED) -> list[np.ndarray]:
+    """The resampling indices of rliable's stratified bootstrap (one task), all replicates at once: per replicate,
+    for each sample in order, ``choice(n, n)`` from a legacy generator seeded with ``seed`` — the stream rliable
+    draws from the seeded global generator, in the same order. Samples of one size are drawn in one call (the
+    legacy generator's ``choice`` is ``randint``, element after element); samples of different sizes interleave
+    their draws replicate by replicate, as rliable's do. A private generator: no caller's stream moves."""
+    rs = np.random.RandomState(seed)  # noqa: NPY002  (rliable's legacy stream, reproduced)
+    if len(set(sizes)) == 1:
+        drawn = rs.randint(0, sizes[0], size=(reps, len(sizes), sizes[0]))
+        return [drawn[:, k, :] for k in range(len(sizes))]
+    out = [np.empty((reps, n), dtype=np.int64) for n in sizes]
+    for r in range(reps):
+        for idx, n in zip(out, sizes):
+            idx[r] = rs.choice(n, n, replace=True)
+    return out
+
+
+def _interval(values: np.ndarray) -> tuple[float, float]:
+    lo, hi = np.percentile(values, PERCENTILES)
+    return float(lo), float(hi)
+
+
 def iqm_interval(x: np.ndarray, reps: int = BOOTSTRAP_REPS, seed: int = BOOTSTRAP_SEED) -> tuple[float, float, float]:
-    """Interquartile mean of the runs and its 95 % stratified-bootstrap (percentile) interval."""
+    """Interquartile mean of the runs and its 95 % stratified-bootstrap (percentile) interval: rliable's, bit-equal
+    (tests/test_stats.py checks it against ``rliable_iqm_interval``), with the statistic computed for every
+    replicate at once instead of one Python call each (20,000 calls took ~5 s an interval)."""
+    x = np.asarray(x, dtype=float).ravel()
+    if len(x) == 0 or np.isnan(x).any():  # rliable's own answer (nan) where the fast path has nothing to add
+        return rliable_iqm_interval(x, reps, seed)
+    from scipy.stats import trim_mean
+
+    (idx,) = bootstrap_indices((len(x),), reps, seed)
+    low = int(0.25 * len(x))  # scipy's trim_mean(0.25): the partition and slice it takes, along each replicate
+    samples = np.partition(x[idx], (low, len(x) - low - 1), axis=1)
+    return (float(trim_mean(_matrix(x), proportiontocut=0.25, axis=None)),
+            *_interval(np.mean(samples[:, low:len(x) - low], axis=1)))
+
+
+def probability_of_improvement(x: np.ndarray, y: np.ndarray, reps: int = BOOTSTRAP_REPS,
+                               seed: int = BOOTSTRAP_SEED) -> tuple[float, float, float]:
+    """P(X > Y) (Mann-Whitney, ties count half) and its 95 % stratified-bootstrap interval: rliable's, bit-equal
+    (checked against ``rliable_probability_of_improvement``); U counted over all pairs of every replicate at once
+    (exact in floating point: a sum of halves), as scipy's rank sum gives it."""
+    x, y = np.asarray(x, dtype=float).ravel(), np.asarray(y, dtype=float).ravel()
+    if len(x) == 0 or len(y) == 0 or np.isnan(x).any() or np.isnan(y).any():
+        return rliable_probability_of_improvement(x, y, reps, seed)
+    ix, iy = bootstrap_indices((len(x), len(y)), reps, seed)
+
+    def p_of(a: np.ndarray, b: np.ndarray) -> np.ndarray:  # (replicates, runs) each -> P(A > B) per replicate
+        pairs_a, pairs_b = a[:, :, None], b[:, None, :]
+        return ((pairs_a > pairs_b).sum(axis=(1, 2)) + 0.5 * (pairs_a == pairs_b).sum(axis=(1, 2))) / (len(x) * len(y))
+
+    return float(p_of(x[None, :], y[None, :])[0]), *_interval(p_of(x[ix], y[iy]))
+
+
+def rliable_iqm_interval(x: np.ndarray, reps: int = BOOTSTRAP_REPS,
+                         seed: int = BOOTSTRAP_SEED) -> tuple[float, float, float]:
+    """``iqm_interval`` through rliable itself (arch's bootstrap loop): the reference the fast path must equal."""
     from rliable import library, metrics
 
     with _seeded_numpy_global(seed):
@@ -81,9 +142,9 @@ def iqm_interval(x: np.ndarray, reps: int = BOOTSTRAP_REPS, seed: int = BOOTSTRA
     return float(point["x"][0]), float(interval["x"][0, 0]), float(interval["x"][1, 0])
 
 
-def probability_of_improvement(x: np.ndarray, y: np.ndarray, reps: int = BOOTSTRAP_REPS,
-                               seed: int = BOOTSTRAP_SEED) -> tuple[float, float, float]:
-    """P(X > Y) (Mann-Whitney, ties count half) and its 95 % stratified-bootstrap interval (rliable)."""
+def rliable_probability_of_improvement(x: np.ndarray, y: np.ndarray, reps: int = BOOTSTRAP_REPS,
+                                       seed: int = BOOTSTRAP_SEED) -> tuple[float, float, float]:
+    """``probability_of_improvement`` through rliable itself: the reference the fast path must equal."""
     from rliable import library, metrics
 
     with _seeded_numpy_global(seed):
