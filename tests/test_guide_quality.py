@@ -124,8 +124,13 @@ def test_the_guides_are_read_off_the_curve_between_the_two_points_around_them():
     offline = pd.DataFrame({"proposer": ["embedded", "embedded_geometry", "embedded_no_candidates", "heuristic"],
                             "n": [240, 240, 30, 240], "valid_pct": [98.0, 49.0, 0.0, 91.7],
                             "progress_pct": [60.0, 2.0, 0.0, 85.0], "worse_pct": [3.0, 14.0, 0.0, 1.2]})
-    placed = gq.placement(curve, offline, {"llm_sac_shaping": (0.82, 0.03, 5)}).set_index("proposer")
+    placed = gq.placement(curve, offline, {"llm_sac_shaping": (0.82, 0.03, 5)},
+                          {"llm_sac_shaping": (0.20, 0.05, 5)}).set_index("proposer")
     assert placed.loc["embedded", "predicted"] == pytest.approx(0.80)  # halfway between 0.70 and 0.90
+    assert placed.loc["embedded", "predicted_gain"] == pytest.approx(0.80 - 0.66)  # over the curve's unguided
+    assert placed.loc["embedded", "within"] == "yes"  # 0.80 inside 0.82 ± 0.03
+    assert placed.loc["embedded", "gain_within"] == "no"  # +0.14 outside +0.20 ± 0.05
+    assert placed.loc["embedded_geometry", "within"] == "–"  # nothing measured to compare with
     assert placed.loc["embedded", "equivalent_q"] == pytest.approx(0.75)
     assert placed.loc["embedded", "observed"] == 0.82 and placed.loc["embedded", "observed_n"] == 5
     assert placed.loc["embedded_geometry", "predicted"] == pytest.approx(0.60 + 0.10 * 2 / 40)
@@ -133,6 +138,18 @@ def test_the_guides_are_read_off_the_curve_between_the_two_points_around_them():
     assert placed.loc["heuristic", "predicted"] == pytest.approx(0.90)
     assert "outside the curve's range" in placed.loc["heuristic", "note"]
     assert math.isnan(placed.loc["random", "progress_pct"])  # not scored in this offline table: nothing placed
+
+
+def test_table_is_measured_gains_are_paired_by_seed(tmp_path):
+    runs = pd.DataFrame({"tags.method": ["sac_shaping"] * 3 + ["llm_sac_shaping"] * 3 + ["heuristic_sac_shaping"],
+                         "tags.seed": [0, 1, 2, 0, 1, 2, 0],
+                         "metrics.final/success_rate": [0.6, 0.7, 0.65, 0.8, 0.8, 0.9, 0.9]})
+    runs.to_csv(tmp_path / "runs.csv", index=False)
+    gains = gq.observed_gains(tmp_path / "runs.csv")
+    mean, half, n = gains["llm_sac_shaping"]
+    assert n == 3 and mean == pytest.approx((0.2 + 0.1 + 0.25) / 3)
+    assert half == pytest.approx(sps.t.ppf(0.975, 2) * np.std([0.2, 0.1, 0.25], ddof=1) / math.sqrt(3))
+    assert gains["heuristic_sac_shaping"][2] == 1 and "sac_shaping" not in gains
 
 
 def test_the_committed_offline_scores_give_every_mixture_point_its_share():

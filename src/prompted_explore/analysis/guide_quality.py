@@ -180,28 +180,65 @@ def observed_results(path: Path = OBSERVED) -> dict[str, tuple[float, float, int
     return out
 
 
-def placement(curve: pd.DataFrame, offline: pd.DataFrame, observed: dict[str, tuple[float, float, int]]) -> pd.DataFrame:
+def observed_gains(path: Path = OBSERVED) -> dict[str, tuple[float, float, int]]:
+    """Table I's measured gain of each guided method over unguided SAC + shaping, paired by seed (mean, 95 %
+    half-width, common seeds): the quantity the curve predicts across seeds and sets, whose unguided levels differ."""
+    if not Path(path).exists():
+        return {}
+    runs = pd.read_csv(path)
+    final = runs.groupby(["tags.method", "tags.seed"])["metrics.final/success_rate"].first().unstack(0)
+    if UNGUIDED not in final:
+        return {}
+    out = {}
+    for method in final.columns.drop(UNGUIDED):
+        diff = (final[method] - final[UNGUIDED]).dropna().to_numpy(dtype=float)
+        if len(diff):
+            mean, half, _ = mean_ci(diff)
+            out[str(method)] = (mean, half, len(diff))
+    return out
+
+
+def _within(value: float, centre: float, half: float) -> str:
+    if math.isnan(value) or math.isnan(centre) or math.isnan(half):
+        return "–"
+    return "yes" if abs(value - centre) <= half else "no"
+
+
+def placement(curve: pd.DataFrame, offline: pd.DataFrame, observed: dict[str, tuple[float, float, int]],
+              gains: dict[str, tuple[float, float, int]] | None = None) -> pd.DataFrame:
     """Each guide of PLACED at its offline progress share: the curve's final success there (linear interpolation
     between the mixture's points ordered by progress share; a share outside them is read at the nearer end and
-    said so) beside its measured paper-scale result (Table I's seeds and set), where one exists."""
+    said so) and its gain over the curve's own unguided runs, beside its measured paper-scale result and gain over
+    unguided (Table I's seeds and set), where one exists. The curve *predicts* a guide where the prediction lies in
+    the measured 95 % interval: ``within`` on the level, ``gain_within`` on the gain (the fairer reading when the
+    two seed sets' unguided levels differ)."""
     mix = curve[curve["q"].notna() & curve["progress_pct"].notna()].sort_values("progress_pct")
+    base = curve.loc[curve["guide"] == UNGUIDED_LABEL, "final success"]
+    unguided = float(base.iloc[0]) if len(base) else math.nan
+    gains = gains or {}
     out = []
     for name, (method, what) in PLACED.items():
         row = offline[offline["proposer"] == name]
         share = float(row["progress_pct"].iloc[0]) if len(row) else math.nan
         rec = {"guide": what, "proposer": name, "decisions": int(row["n"].iloc[0]) if len(row) else 0,
                "valid_pct": float(row["valid_pct"].iloc[0]) if len(row) else math.nan, "progress_pct": share,
-               "predicted": math.nan, "note": ""}
+               "predicted": math.nan, "predicted_gain": math.nan, "note": ""}
         if len(mix) >= 2 and not math.isnan(share):
             xs, ys = mix["progress_pct"].to_numpy(), mix["final success"].to_numpy()
             rec["predicted"] = float(np.interp(share, xs, ys))
+            rec["predicted_gain"] = rec["predicted"] - unguided
             rec["equivalent_q"] = float(np.interp(share, xs, mix["q"].to_numpy()))  # the mixture of that share
             if not xs.min() <= share <= xs.max():
                 rec["note"] = "outside the curve's range: read at its end"
         if method in observed:
             rec["observed"], rec["observed_ci95"], rec["observed_n"] = observed[method]
+        if method in gains:
+            rec["observed_gain"], rec["observed_gain_ci95"], _ = gains[method]
         elif method is None:
             rec["note"] = "not run at paper scale (no usable answer: llm_without_candidates/no_candidates)"
+        rec["within"] = _within(rec["predicted"], rec.get("observed", math.nan), rec.get("observed_ci95", math.nan))
+        rec["gain_within"] = _within(rec["predicted_gain"], rec.get("observed_gain", math.nan),
+                                     rec.get("observed_gain_ci95", math.nan))
         out.append(rec)
     return pd.DataFrame(out)
 
@@ -292,16 +329,28 @@ def tests_markdown(tests: pd.DataFrame, said: dict[str, str]) -> str:
                       f"{said['T2']}."])
 
 
+def _gain(v: float, half: float | None = None) -> str:
+    if v is None or math.isnan(v):
+        return "–"
+    return f"{100 * v:+.1f}" + (f" ± {100 * half:.1f}" if half is not None and not math.isnan(half) else "")
+
+
 def placement_markdown(placed: pd.DataFrame) -> str:
-    lines = ["| guide | decisions | valid % | progress % | as the mixture at q | the curve predicts (final success %) | "
-             "measured at paper scale (Table I's seeds 0–4, tuned set) | note |", "|---|---|---|---|---|---|---|---|"]
+    lines = ["| guide | decisions | valid % | progress % | as the mixture at q | the curve predicts: final success % "
+             "/ gain over unguided (pts) | measured at paper scale (Table I's seeds 0–4, tuned set): final success % / "
+             "gain over unguided, paired | predicted inside the measured 95 % CI: level / gain | note |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for _, r in placed.iterrows():
         seen = (f"{_pct(r['observed'], r['observed_ci95'])} (n {int(r['observed_n'])})"
                 if not math.isnan(r.get("observed", math.nan)) else "–")
+        seen_gain = _gain(r.get("observed_gain", math.nan), r.get("observed_gain_ci95", math.nan))
         eq = r.get("equivalent_q", math.nan)
         lines.append(f"| {r['guide']} | {r['decisions']} | {r['valid_pct']:.1f} | {r['progress_pct']:.1f} | "
-                     f"{'–' if math.isnan(eq) else f'{eq:.2f}'} | {_pct(r['predicted'])} | {seen} | {r['note']} |")
-    return "\n".join(lines)
+                     f"{'–' if math.isnan(eq) else f'{eq:.2f}'} | {_pct(r['predicted'])} / {_gain(r['predicted_gain'])} | "
+                     f"{seen} / {seen_gain} | {r['within']} / {r['gain_within']} | {r['note']} |")
+    return "\n".join([*lines, "", "The curve *predicts* a guide where its prediction lies inside the measured 95 % "
+                       "interval; the gain reading subtracts each seed set's own unguided runs (the curve's seeds and "
+                       "held-out set on one side, Table I's on the other), whose levels differ."])
 
 
 def write_guide_quality(runs: pd.DataFrame, out: Path, budget: float, planned_seeds: int,
@@ -312,7 +361,7 @@ def write_guide_quality(runs: pd.DataFrame, out: Path, budget: float, planned_se
     curve = curve_table(rows, offline, budget, reps)
     tests = quality_tests(rows, budget, reps)
     said = answers(tests, planned_seeds)
-    placed = placement(curve, offline, observed_results())
+    placed = placement(curve, offline, observed_results(), observed_gains())
     out.mkdir(parents=True, exist_ok=True)
     curve.to_csv(out / "guide_quality.csv", index=False)
     tests.to_csv(out / "guide_quality_tests.csv", index=False)
