@@ -267,6 +267,9 @@ def plot_quality_curve(curve: pd.DataFrame, placed: pd.DataFrame, out: Path, tit
             b = base.iloc[0]
             ax.axhspan(b[k + "_lo"] * scale, b[k + "_hi"] * scale, color="0.85")
             ax.axhline(b[k] * scale, color="0.4", ls="--", label=f"unguided (IQM, n {b['n']})")
+        if metric == "final success":  # the means the guides' predictions are interpolated on
+            ax.plot(mix["progress_pct"], mix[metric] * scale, ":", color="C0", lw=1,
+                    label="mixture (mean: the predictions' line)")
         ax.set_xlabel("offline progress share of the guide's proposals (%)")
         ax.set_ylabel("final success (%)" if scale == 100 else "sustained steps to 0.7 (censored at the budget)")
     llm = placed[placed["proposer"].str.startswith("embedded")]
