@@ -61,3 +61,28 @@ def test_a_mixture_run_is_its_own_method_and_leaves_the_other_guides_hashes():
     assert composed_method(cfg) == "mixture_sac_shaping" and cfg.method == "mixture_sac_shaping"
     other = compose_train(["experiment=mixture_sac_shaping", "proposer.q=0.5", "seed=10", "budget=paper"])
     assert config_hash(cfg) != config_hash(other)  # q is part of the run's identity
+
+
+@pytest.mark.slow
+def test_a_q1_mixture_run_equals_the_heuristic_guides_run_metric_for_metric(tmp_path):
+    """The guide_quality protocol's check: mixture(1) proposes what the heuristic guide proposes call for call, and
+    its coin flips draw from the mixture's own generator, so a short guided run of each on one seed logs the same
+    metrics, value for value (wall-clock figures aside), and takes the same actions from the same sources."""
+    import mlflow
+
+    from prompted_explore.run.config_compose import compose_train, with_paths
+    from prompted_explore.train import train
+    from run_fingerprint import TINY, fingerprint
+
+    uri = f"sqlite:///{tmp_path}/mlflow.db"
+    client = mlflow.tracking.MlflowClient(tracking_uri=uri)
+    prints = {}
+    for name, guide in {"heuristic": ["experiment=heuristic_sac_shaping"],
+                        "mixture": ["experiment=mixture_sac_shaping", "proposer.q=1"]}.items():
+        cfg = with_paths(compose_train([*TINY, *guide, "guidance.t_guide=100", "seed=3"]), tmp_path / name,
+                         tmp_path / f"{name}_cache.sqlite", uri)
+        prints[name] = fingerprint(client, train(cfg))
+    heuristic, mixture = prints["heuristic"], prints["mixture"]
+    assert mixture["metrics"] == heuristic["metrics"] and len(heuristic["metrics"]) > 10
+    assert {k: mixture[k] for k in ("success_rate", "avg_steps", "action_sources")} == \
+        {k: heuristic[k] for k in ("success_rate", "avg_steps", "action_sources")}
