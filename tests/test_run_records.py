@@ -146,3 +146,35 @@ def test_make_record_keeps_a_finished_run_in_one_commit(store, tmp_path, monkeyp
     failed = client.search_runs([exp.experiment_id], "attributes.status = 'FAILED'", max_results=1)[0].info.run_id
     with pytest.raises(rr.RecordError, match=f"only finished runs.*{failed} \\(FAILED\\)"):
         rr.export_runs(store, repo / "records", run_ids=[failed])
+
+
+def test_compare_finds_every_logged_difference_but_the_wall_clock(records, tmp_path, capsys):
+    """``run_records compare``: a record equals itself (wall-clock figures changed, NaN against NaN), and a
+    changed final value, a changed history point and a missing metric are each named; the CLI exits 1 on any."""
+    import copy
+    import math
+
+    path = sorted(records.glob("*.json"))[0]
+    a = rr.read_record(path)
+    b = copy.deepcopy(a)
+    b["metrics"]["time/fps"] = a["metrics"].get("time/fps", 0.0) + 1.0
+    b["history"]["perf/steps_per_s"] = [[0, -1.0]]
+    a["metrics"]["final/avg_steps"] = b["metrics"]["final/avg_steps"] = math.nan
+    diffs, compared = rr.record_differences(a, b)
+    assert diffs == [] and compared >= len(a["history"]) > 0
+    step, value = b["history"]["eval/success_rate"][1]
+    b["history"]["eval/success_rate"][1] = [step, value + 0.01]
+    b["metrics"]["final/success_rate"] += 0.01
+    gone = next(k for k in sorted(b["metrics"]) if k < "final/success_rate" and not k.startswith(rr.WALL_CLOCK))
+    del b["metrics"][gone]
+    diffs, _ = rr.record_differences(a, b)
+    assert [d.split(":")[0] for d in diffs] == [f"metrics {gone}", "metrics final/success_rate", "history eval/success_rate"]
+    assert "from point 1" in diffs[-1]
+    second = tmp_path / "b.json"
+    second.write_text(json.dumps(b))
+    with pytest.raises(SystemExit) as out:
+        rr.main(["compare", str(path), str(second)])
+    assert out.value.code == 1 and "final/success_rate" in capsys.readouterr().out
+    with pytest.raises(SystemExit) as out:
+        rr.main(["compare", str(path), str(path)])
+    assert out.value.code == 0 and capsys.readouterr().out.startswith("equal: ")

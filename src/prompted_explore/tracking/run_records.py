@@ -102,6 +102,34 @@ def read_record(path: Path) -> dict:
     return record
 
 
+# wall-clock figures: they differ between any two runs, whatever the seed (tests/run_fingerprint.py leaves out the same)
+WALL_CLOCK = ("perf/", "time/fps", "time/time_elapsed")
+
+
+def record_differences(a: dict, b: dict, ignore: tuple[str, ...] = WALL_CLOCK) -> tuple[list[str], int]:
+    """What two runs' records log differently, metric by metric (final values and histories, keys under
+    ``ignore`` aside), and how many metrics were compared. Why: a check that two configurations are the same run
+    in all but name (the guide_quality protocol's q = 1 mixture against the heuristic guide), made on the kept
+    records rather than on two stores. NaN equals NaN here (a run's avg steps is NaN when nothing succeeds)."""
+    def same(x, y) -> bool:
+        return x == y or (x != x and y != y)
+
+    out, compared = [], 0
+    for part in ("metrics", "history"):
+        keys = sorted(k for k in {*a[part], *b[part]} if not k.startswith(ignore))
+        for key in keys:
+            compared += 1
+            x, y = a[part].get(key), b[part].get(key)
+            if x is None or y is None:
+                out.append(f"{part} {key}: only in {'the second' if x is None else 'the first'} record")
+            elif part == "metrics" and not same(x, y):
+                out.append(f"metrics {key}: {x!r} != {y!r}")
+            elif part == "history" and (len(x) != len(y) or not all(s == t and same(u, v) for (s, u), (t, v) in zip(x, y))):
+                first = next((i for i, (p, q) in enumerate(zip(x, y)) if p[0] != q[0] or not same(p[1], q[1])), min(len(x), len(y)))
+                out.append(f"history {key}: differs from point {first} ({len(x)} and {len(y)} points)")
+    return out, compared
+
+
 def export_runs(tracking_uri: str, folder: Path, experiment: str = "prompted-explore",
                 run_ids: Iterable[str] | None = None) -> list[Path]:
     """Write the records of a store's FINISHED runs (or of ``run_ids``) into ``folder``; sweep parents are skipped."""
@@ -286,6 +314,9 @@ def main(argv: list[str] | None = None) -> None:
     ex.add_argument("--run-id", nargs="*", default=None, help="these runs (default: every FINISHED run of the experiment)")
     ex.add_argument("--out", type=Path, default=None, help="where the records go (default: experiments/results/records)")
     ex.add_argument("--commit", action="store_true", help="then git-commit the records written (make record)")
+    cmp = sub.add_parser("compare", help="do two records log the same metrics, value for value (wall-clock aside)?")
+    cmp.add_argument("first", type=Path)
+    cmp.add_argument("second", type=Path)
     ld = sub.add_parser("load", help="load records (a folder, a record, a records.txt manifest) into a store")
     ld.add_argument("source", type=Path, nargs="+")
     ld.add_argument("--tracking-uri", required=True, help="the store to load into (a fresh one: sqlite:///outputs/records/mlflow.db)")
@@ -300,6 +331,10 @@ def main(argv: list[str] | None = None) -> None:
         if args.commit and paths:
             commit_records(paths)
         return
+    if args.cmd == "compare":
+        diffs, compared = record_differences(read_record(args.first), read_record(args.second))
+        print("\n".join(diffs) if diffs else f"equal: {compared} metrics and histories compared (wall-clock figures aside)")
+        raise SystemExit(1 if diffs else 0)
     records = {r["run_id"]: r for source in args.source for r in load_records(source)}
     n = import_records(list(records.values()), args.tracking_uri, args.experiment)
     print(f"{n} run(s) loaded into {masked_uri(args.tracking_uri)} ({len(records) - n} were there already)")
