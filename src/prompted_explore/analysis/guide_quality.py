@@ -235,7 +235,9 @@ def placement(curve: pd.DataFrame, offline: pd.DataFrame, observed: dict[str, tu
         if method in gains:
             rec["observed_gain"], rec["observed_gain_ci95"], _ = gains[method]
         elif method is None:
-            rec["note"] = "not run at paper scale (no usable answer: llm_without_candidates/no_candidates)"
+            rec["note"] = ("not run at paper scale (no usable answer: llm_without_candidates/no_candidates); with no valid "
+                           "proposal every guided step falls back to SAC's own action (guidance/mixer.py): in effect "
+                           "unguided, which the curve's q = 0 end (random valid primitives) does not describe")
         rec["within"] = _within(rec["predicted"], rec.get("observed", math.nan), rec.get("observed_ci95", math.nan))
         rec["gain_within"] = _within(rec["predicted_gain"], rec.get("observed_gain", math.nan),
                                      rec.get("observed_gain_ci95", math.nan))
