@@ -144,8 +144,9 @@ lint: $(STAMP) ## ruff lint
 	$(VENV)/bin/ruff check src tests experiments
 
 PROPOSER ?= heuristic random mixture@0.25 mixture@0.5 mixture@0.75 embedded
-eval-proposer: $(STAMP) ## a guide's quality offline: valid / progress / worse share on the fixed 240-decision set (PROPOSER="embedded gpt4o_mini ...", API_BASE=http://host:port/v1)
+eval-proposer: $(STAMP) ## a guide's quality offline (valid / progress / worse share on the fixed 240 decisions) and its expected gain read off the guide-quality curve (PROPOSER="embedded gpt4o_mini ...", API_BASE=http://host:port/v1)
 	$(PY) experiments/eval_proposer.py --proposers $(PROPOSER) --scenes decisions --per-level 80 $(if $(API_BASE),--api-base $(API_BASE)) --out outputs/eval_proposer
+	$(PY) -m prompted_explore.analysis.place_guide outputs/eval_proposer/summary.csv
 
 bench: $(STAMP) ## benchmarks: environment primitives/s, proposers (latency, validity, one-step outcome)
 	$(PY) experiments/bench_env.py
