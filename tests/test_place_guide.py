@@ -41,5 +41,8 @@ def test_the_command_places_every_proposer_of_a_benchmark_summary(tmp_path, caps
     out = capsys.readouterr().out.splitlines()
     assert out[1].startswith("  mine [decisions]: valid 90.0 %, progress 50.0 % of 240 -> as the mixture at q 0.")
     assert "points over unguided" in out[1] and "i.e. unguided" in out[2]
+    (tmp_path / "other.csv").write_text("proposer,score\nmine,1\n")
+    with pytest.raises(SystemExit, match="lacks n, valid_pct, progress_pct"):
+        pg.main([str(tmp_path / "other.csv")])
     with pytest.raises(SystemExit, match="not found"):
         pg.main([str(tmp_path / "absent.csv")])

@@ -61,10 +61,16 @@ def main(argv: list[str] | None = None) -> None:
     for path in (args.summary, args.curve):
         if not path.exists():
             raise SystemExit(f"{path}: not found (score a guide first: make eval-proposer PROPOSER=...)")
-    curve = pd.read_csv(args.curve)
+    curve, summary = pd.read_csv(args.curve), pd.read_csv(args.summary)
+    lacking = [c for c in ("proposer", "n", "valid_pct", "progress_pct") if c not in summary.columns]
+    if lacking:
+        raise SystemExit(f"{args.summary}: not an eval_proposer summary.csv (lacks {', '.join(lacking)})")
     base = float(curve.loc[curve["guide"] == UNGUIDED_LABEL, "final success"].iloc[0])
     print(f"read off {args.curve.name} (SAC + shaping, 30,000 steps, T_guide 5,000; unguided {base:.1%}):")
-    for _, p in placements(pd.read_csv(args.summary), curve).iterrows():
+    unscored = summary[summary[["progress_pct", "valid_pct"]].isna().any(axis=1)]["proposer"].tolist()
+    if unscored:
+        print(f"  not placed (no scored decision): {', '.join(map(str, unscored))}")
+    for _, p in placements(summary.dropna(subset=["progress_pct", "valid_pct"]), curve).iterrows():
         q = "–" if math.isnan(p["q"]) else f"{p['q']:.2f}"
         print(f"  {p['proposer']}: valid {p['valid_pct']:.1f} %, progress {p['progress_pct']:.1f} % of {p['decisions']}"
               f" -> as the mixture at q {q}: expected final success {p['final']:.1%}, {p['gain'] * 100:+.1f} points"
